@@ -1,0 +1,44 @@
+# gazeflow: stereo driver head-pose, gaze and distraction engine.
+cmake_minimum_required(VERSION 3.25)
+project(gazeflow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GAZEFLOW_NATIVE "Tune the CPU kernels for this machine (-march=native)" ON)
+option(GAZEFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GAZEFLOW_BUILD_PERF "Build the Google Benchmark programs" ON)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d objdetect features2d)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(Ceres REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(GAZEFLOW_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# Every module includes from the repository root: #include "kernels/ncc.h".
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(shaders)
+add_subdirectory(kernels)
+add_subdirectory(engine)
+add_subdirectory(graph)
+add_subdirectory(host)
+
+if(GAZEFLOW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GAZEFLOW_BUILD_PERF)
+  add_subdirectory(perf)
+endif()

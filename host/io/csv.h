@@ -1,0 +1,16 @@
+// Minimal CSV support for the FORMATS.md tables: split a line, format numbers compactly.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gazeflow::csv {
+
+// Splits on commas (the formats use no quoting).
+std::vector<std::string> split(const std::string& line);
+// Shortest decimal form that round-trips at `digits` significant digits ("" for NaN).
+std::string num(double v, int digits = 10);
+// Parses a number; nullopt for an empty or malformed field.
+std::optional<double> parse(const std::string& field);
+
+}  // namespace gazeflow::csv

@@ -1,0 +1,46 @@
+// poses.csv (FORMATS.md): one row per frame, written and flushed as frames complete.
+#pragma once
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "kernels/status.h"
+
+namespace gazeflow {
+
+inline constexpr double kNoValue = std::nan("");
+
+struct PoseRow {
+  int frame = 0;
+  double time_s = 0;
+  bool success = false;
+  double confidence = kNoValue;
+  double yaw_deg = kNoValue, pitch_deg = kNoValue, roll_deg = kNoValue;
+  double tx_mm = kNoValue, ty_mm = kNoValue, tz_mm = kNoValue;
+  int n_features = 0, n_inliers = 0;
+  double reproj_px = kNoValue;
+  double gaze_o[3] = {kNoValue, kNoValue, kNoValue};
+  double gaze_d[3] = {kNoValue, kNoValue, kNoValue};
+  double eye_open_right = kNoValue, eye_open_left = kNoValue;
+  std::string zone;
+};
+
+extern const char* const kPosesHeader;
+
+std::string format_pose_row(const PoseRow& r);
+Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows);
+
+// Appends rows to poses.csv and flushes each, so an interrupted run keeps what it wrote.
+class PosesWriter {
+ public:
+  Status open(const std::string& path);
+  Status write(const PoseRow& r);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+}  // namespace gazeflow

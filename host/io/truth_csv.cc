@@ -1,0 +1,60 @@
+// truth.csv reader and row formatter.
+#include "host/io/truth_csv.h"
+
+#include <fstream>
+
+#include "host/io/csv.h"
+
+namespace gazeflow {
+
+const char* const kTruthHeader =
+    "frame,time_s,yaw_deg,pitch_deg,roll_deg,tx_mm,ty_mm,tz_mm,eye_yaw_deg,eye_pitch_deg,"
+    "eye_open,zone,occluded";
+
+std::string format_truth_row(const TruthRow& r) {
+  using csv::num;
+  return std::to_string(r.frame) + "," + num(r.time_s) + "," + num(r.yaw_deg) + "," +
+         num(r.pitch_deg) + "," + num(r.roll_deg) + "," + num(r.tx_mm) + "," + num(r.ty_mm) +
+         "," + num(r.tz_mm) + "," + num(r.eye_yaw_deg) + "," + num(r.eye_pitch_deg) + "," +
+         num(r.eye_open) + "," + r.zone + "," + (r.occluded ? "1" : "0");
+}
+
+Status read_truth_csv(const std::string& path, std::vector<TruthRow>* rows) {
+  std::ifstream in(path);
+  if (!in) return Status::Error(path + ": cannot open");
+  std::string line;
+  if (!std::getline(in, line)) return Status::Error(path + ": empty file");
+  const auto header = csv::split(line);
+  const auto expected = csv::split(kTruthHeader);
+  if (header.size() < expected.size() ||
+      !std::equal(expected.begin(), expected.end(), header.begin()))
+    return Status::Error(path + ": header must start with '" + kTruthHeader + "'");
+  rows->clear();
+  int lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line == "\r") continue;
+    const auto f = csv::split(line);
+    const std::string where = path + ":" + std::to_string(lineno) + ": ";
+    if (f.size() < expected.size())
+      return Status::Error(where + "expected " + std::to_string(expected.size()) + " columns");
+    double v[11];
+    for (int i = 0; i < 11; ++i) {
+      auto x = csv::parse(f[i]);
+      if (!x) return Status::Error(where + "bad number in column '" + expected[i] + "'");
+      v[i] = *x;
+    }
+    TruthRow r;
+    r.frame = static_cast<int>(v[0]);
+    r.time_s = v[1];
+    r.yaw_deg = v[2], r.pitch_deg = v[3], r.roll_deg = v[4];
+    r.tx_mm = v[5], r.ty_mm = v[6], r.tz_mm = v[7];
+    r.eye_yaw_deg = v[8], r.eye_pitch_deg = v[9], r.eye_open = v[10];
+    r.zone = f[11];
+    r.occluded = f[12] == "1";
+    rows->push_back(std::move(r));
+  }
+  return Status::Ok();
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,80 @@
+// Multisize ZNCC batch kernel (thesis §4.1.2, eq. 4.7-4.9): many (image, texture, window)
+// jobs in one call, per-size ZNCC maps summed into r = sum_k r_k, argmax with sub-pixel fit.
+#pragma once
+#include <array>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "kernels/status.h"
+
+namespace gazeflow {
+
+// At most this many concentric sizes per texture (the thesis uses three).
+inline constexpr int kMaxNccSizes = 4;
+
+// One texture of the atlas: a square CV_8UC1 patch of side sizes.back(), centred on the
+// feature, matched at every size in `sizes` (odd, ascending, concentric).
+struct NccTexture {
+  cv::Mat patch;
+  std::vector<int> sizes;
+};
+
+// A job: correlate texture `texture` over candidate centres `window` of image `image`.
+struct NccJob {
+  int image = 0;    // index into the images passed to run()
+  int texture = 0;  // atlas id returned by add_texture()
+  cv::Rect window;  // candidate centres (pixel coordinates of the patch centre)
+};
+
+struct NccResult {
+  // False when no candidate centre remains after clipping (the largest patch must fit).
+  bool valid = false;
+  cv::Rect window;               // the clipped window actually searched
+  cv::Point peak{-1, -1};        // integer argmax of r (eq. 4.8), image coordinates
+  cv::Point2f subpixel{-1, -1};  // peak refined by a parabola through r in x and in y
+  float score = 0;               // r at the peak: sum of per-size scores, in [-K, K]
+  int n_sizes = 0;
+  std::array<float, kMaxNccSizes> size_scores{};  // r_k at the peak (for eq. 4.9)
+  // Peak over the best other local maximum of r (> 1 px away); +inf when there is none
+  // or it is <= 0. Large means unambiguous.
+  float peak_ratio = 0;
+};
+
+// Optional per-job maps, shaped like the clipped window (rows = window.height).
+struct NccMaps {
+  std::vector<cv::Mat> combined;               // CV_32F, r
+  std::vector<std::vector<cv::Mat>> per_size;  // [job][k] CV_32F, r_k
+};
+
+struct NccRunOptions {
+  bool want_maps = false;      // fill NccMaps::combined
+  bool want_size_maps = false; // also fill NccMaps::per_size
+};
+
+// Zero-variance patches or image regions score 0 (never NaN). Scores follow
+// cv::matchTemplate(TM_CCOEFF_NORMED) per size.
+class NccKernel {
+ public:
+  virtual ~NccKernel() = default;
+  virtual const char* name() const = 0;
+
+  // Texture atlas. Textures stay resident (on the device) until replaced or removed;
+  // only changed textures are re-uploaded. Errors name the problem (size, type).
+  virtual Status add_texture(const NccTexture& texture, int* id) = 0;
+  virtual Status update_texture(int id, const cv::Mat& patch) = 0;
+  virtual Status remove_texture(int id) = 0;
+
+  // Runs every job in one batch; results[i] answers jobs[i]. Images are CV_8UC1 and are
+  // uploaded once per call. A texture larger than its image is an error for the batch.
+  virtual Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                     std::span<NccResult> results, const NccRunOptions& options = {},
+                     NccMaps* maps = nullptr) = 0;
+};
+
+// The portable, vectorised CPU implementation (always available).
+std::unique_ptr<NccKernel> make_ncc_kernel_cpu();
+
+}  // namespace gazeflow

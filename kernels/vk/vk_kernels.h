@@ -1,0 +1,25 @@
+// Entry points of the Vulkan compute backend, used by make_kernel_set().
+#pragma once
+#include <string>
+#include <vector>
+
+#include "kernels/kernel_set.h"
+#include "kernels/status.h"
+
+namespace gazeflow::vk {
+
+struct DeviceInfo {
+  std::string name;
+  bool software = false;  // VK_PHYSICAL_DEVICE_TYPE_CPU (Mesa lavapipe, SwiftShader)
+  uint32_t api_version = 0;
+};
+
+// Lists the Vulkan 1.2 compute-capable devices. A missing loader or no device is an
+// error status (never a crash).
+Status probe_devices(std::vector<DeviceInfo>* devices);
+
+// Creates the Vulkan kernels on device `index` of probe_devices() and fills `out`
+// (backend, device, ncc, projections, device_handle, validation_messages).
+Status create_kernels(int index, bool validation, KernelSet* out);
+
+}  // namespace gazeflow::vk

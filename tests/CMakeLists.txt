@@ -1,0 +1,31 @@
+# One GoogleTest executable per source layer; tests/<layer>/ mirrors <layer>/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real-data fixtures installed by scripts/setup (opencv-doc, opencv-data, python3-skimage).
+set(GAZEFLOW_OPENCV_SAMPLES /usr/share/doc/opencv-doc/examples/data CACHE PATH "opencv-doc sample data")
+add_library(gazeflow_test_support INTERFACE)
+target_compile_definitions(gazeflow_test_support INTERFACE
+  GAZEFLOW_OPENCV_SAMPLES="${GAZEFLOW_OPENCV_SAMPLES}"
+  GAZEFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GAZEFLOW_BINARY="$<TARGET_FILE:gazeflow>")
+
+# One executable per test folder (tests/host/sim -> tests_host_sim), so folders build alone.
+file(GLOB_RECURSE all_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+set(test_dirs)
+foreach(t ${all_tests})
+  get_filename_component(d ${t} DIRECTORY)
+  list(APPEND test_dirs ${d})
+endforeach()
+list(REMOVE_DUPLICATES test_dirs)
+foreach(d ${test_dirs})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${d})
+  string(REPLACE "/" "_" exe "tests_${rel}")
+  file(GLOB dir_tests CONFIGURE_DEPENDS ${d}/*_test.cc)
+  add_executable(${exe} ${dir_tests})
+  target_link_libraries(${exe} PRIVATE gazeflow_host gazeflow_test_support
+                        GTest::gtest GTest::gtest_main)
+  add_dependencies(${exe} gazeflow)
+  gtest_discover_tests(${exe} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
+endforeach()
