@@ -21,7 +21,7 @@ find_package(Vulkan REQUIRED)
 find_package(Ceres REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-enum-enum-conversion)
 if(GAZEFLOW_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -76,5 +76,8 @@ class NccKernel {
 
 // The portable, vectorised CPU implementation (always available).
 std::unique_ptr<NccKernel> make_ncc_kernel_cpu();
+// The OpenCV reference: cv::matchTemplate(TM_CCOEFF_NORMED) per size, summed. Slow; for
+// tests and benchmarks.
+std::unique_ptr<NccKernel> make_ncc_kernel_opencv();
 
 }  // namespace gazeflow
