@@ -12,7 +12,7 @@
 #include <tbb/global_control.h>
 
 #include "kernels/kernel_set.h"
-#include "perf/kernel_workloads.h"
+#include "host/selfcheck/ncc_workloads.h"
 
 namespace gazeflow {
 namespace {
@@ -21,15 +21,15 @@ std::map<std::string, double> g_ms;         // benchmark name -> ms per batch
 std::map<std::string, int> g_peak_mismatch; // vs reference
 std::map<std::string, std::vector<cv::Point>> g_peaks;
 
-const perf::Workload& workload(const std::string& name) {
-  static perf::Workload tracking = perf::tracking_workload(GAZEFLOW_OPENCV_SAMPLES);
-  static perf::Workload stereo = perf::stereo_workload(GAZEFLOW_OPENCV_SAMPLES);
+const selfcheck::Workload& workload(const std::string& name) {
+  static selfcheck::Workload tracking = selfcheck::tracking_workload(GAZEFLOW_OPENCV_SAMPLES);
+  static selfcheck::Workload stereo = selfcheck::stereo_workload(GAZEFLOW_OPENCV_SAMPLES);
   return name == "tracking" ? tracking : stereo;
 }
 
 void run_bench(benchmark::State& state, const std::string& wl, const std::string& backend,
                int threads) {
-  const perf::Workload& w = workload(wl);
+  const selfcheck::Workload& w = workload(wl);
   std::unique_ptr<NccKernel> kernel;
   KernelSet set;
   if (backend == "opencv") {
@@ -44,7 +44,7 @@ void run_bench(benchmark::State& state, const std::string& wl, const std::string
     state.SetLabel(set.device);
   }
   NccKernel& k = kernel ? *kernel : *set.ncc;
-  const std::vector<NccJob> jobs = perf::load_workload(k, w);
+  const std::vector<NccJob> jobs = selfcheck::load_workload(k, w);
   std::vector<NccResult> results(jobs.size());
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0)

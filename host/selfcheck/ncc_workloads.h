@@ -1,4 +1,4 @@
-// The two NCC workloads of the issue, shared by perf/bench_kernels and its tests:
+// The two NCC workloads of issue 2, shared by perf/bench_kernels and `gazeflow demo`:
 // tracking (40 features x 2 cameras x 2 textures, 21/41/61, 33x33 windows) and stereo
 // (150 features, 7-px band over 256 px of disparity, 25/61/91), on 1392x1040 frames.
 #pragma once
@@ -11,7 +11,7 @@
 
 #include "kernels/ncc.h"
 
-namespace gazeflow::perf {
+namespace gazeflow::selfcheck {
 
 struct Workload {
   std::string name;
@@ -78,4 +78,4 @@ inline std::vector<NccJob> load_workload(NccKernel& k, const Workload& w) {
   return jobs;
 }
 
-}  // namespace gazeflow::perf
+}  // namespace gazeflow::selfcheck
