@@ -1,0 +1,308 @@
+// Vulkan multisize ZNCC (thesis §4.1.2, eq. 4.7-4.9): the whole batch of jobs is scored by
+// one dispatch; the peak analysis runs on the host with the same code as the CPU backend.
+#include "kernels/vk/ncc_vk.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "kernels/ncc_peak.h"
+#include "kernels/vk/image_pack.h"
+
+namespace gazeflow::vk {
+namespace {
+
+// Workgroup tile of candidate centres and patch rows staged per pass (spec constants
+// 0-2 of ncc_multisize.comp). 8x8 keeps idle invocations low on both the tracking
+// windows (33x33) and the stereo strips (7 rows).
+constexpr uint32_t kTileX = 8, kTileY = 8, kChunk = 16;
+constexpr uint32_t kPatchCap = 255;
+
+// Mirrors `struct Job` of ncc_multisize.comp (std430: 6 x 16 bytes).
+struct GpuJob {
+  uint32_t image[4];   // first byte, width, height, first texture byte
+  uint32_t shape[4];   // S, K, first output float, unused
+  int32_t window[4];   // x, y, w, h
+  uint32_t sizes[4];
+  uint32_t sum_t[4];
+  float var_t[4];
+};
+static_assert(sizeof(GpuJob) == 96);
+
+uint32_t words(uint32_t bytes) { return (bytes + 3u) & ~3u; }
+
+}  // namespace
+
+NccKernelVk::NccKernelVk(std::shared_ptr<Device> device)
+    : device_(device),
+      images_(device, StagedBuffer::Direction::kUpload),
+      device_atlas_(device, StagedBuffer::Direction::kUpload),
+      jobs_(device, StagedBuffer::Direction::kUpload),
+      tiles_(device, StagedBuffer::Direction::kUpload),
+      maps_(device, StagedBuffer::Direction::kDownload) {}
+
+Status NccKernelVk::create(std::shared_ptr<Device> device, std::unique_ptr<NccKernelVk>* out) {
+  auto k = std::unique_ptr<NccKernelVk>(new NccKernelVk(device));
+  // Shared memory: (kTileY + kChunk - 1) x (kTileX + M - 1) image words + kChunk x M
+  // texture words; M, the largest patch side, is what the device limit leaves.
+  const int64_t limit_words = device->limits().maxComputeSharedMemorySize / 4;
+  const int64_t img_rows = kTileY + kChunk - 1;
+  const int64_t m = (limit_words - img_rows * (kTileX - 1)) / (img_rows + kChunk);
+  k->max_patch_ = static_cast<int>(std::min<int64_t>(m, kPatchCap));
+  if (k->max_patch_ % 2 == 0) --k->max_patch_;
+  if (k->max_patch_ < 3) return Status::Error(device->info().name + ": too little shared memory for NCC");
+  const uint32_t spec[] = {kTileX, kTileY, kChunk, static_cast<uint32_t>(k->max_patch_)};
+  Status s = ComputePipeline::create(device, "ncc_multisize", 5, sizeof(uint32_t), spec, &k->pipeline_);
+  if (!s.ok()) return s;
+  s = Sequence::create(device, &k->sequence_);
+  if (!s.ok()) return s;
+  *out = std::move(k);
+  return Status::Ok();
+}
+
+void NccKernelVk::place(int id) {
+  const NccAtlasEntry& e = *atlas_.find(id);
+  const int S = e.side;
+  const uint32_t need = words(static_cast<uint32_t>(S * S));
+  if (static_cast<int>(slots_.size()) <= id) slots_.resize(id + 1);
+  Slot& t = slots_[id];
+  if (t.capacity < need) {  // new id, or a reused id with a larger patch: append
+    t.offset = static_cast<uint32_t>(atlas_host_.size());
+    t.capacity = need;
+    atlas_host_.resize(atlas_host_.size() + need, 0);
+  }
+  uint8_t* dst = atlas_host_.data() + t.offset;
+  for (int y = 0; y < S; ++y) std::memcpy(dst + size_t(y) * S, e.patch.ptr(y), S);
+  // Template statistics per concentric size, exact in 64-bit integers: sum T and
+  // n sum T^2 - (sum T)^2 (the zero-mean template trick: the shader never needs T - mean).
+  t.sum_t.fill(0);
+  t.var_t.fill(0);
+  for (size_t k = 0; k < e.sizes.size(); ++k) {
+    const int s = e.sizes[k], o = (S - s) / 2;
+    int64_t sum = 0, sum2 = 0;
+    for (int y = o; y < o + s; ++y)
+      for (int x = o; x < o + s; ++x) {
+        const int64_t v = dst[size_t(y) * S + x];
+        sum += v;
+        sum2 += v * v;
+      }
+    const int64_t n = int64_t(s) * s;
+    t.sum_t[k] = static_cast<uint32_t>(sum);
+    t.var_t[k] = static_cast<float>(n * sum2 - sum * sum);
+  }
+  dirty_.emplace_back(t.offset, t.offset + t.capacity);
+}
+
+void NccKernelVk::compact() {
+  uint64_t live = 0;
+  for (size_t id = 0; id < slots_.size(); ++id)
+    if (atlas_.find(static_cast<int>(id))) live += slots_[id].capacity;
+  if (atlas_host_.size() <= 4096 || 2 * live >= atlas_host_.size()) return;
+  atlas_host_.clear();
+  dirty_.clear();
+  for (size_t id = 0; id < slots_.size(); ++id) {
+    slots_[id] = Slot{};
+    if (atlas_.find(static_cast<int>(id))) place(static_cast<int>(id));
+  }
+  atlas_all_dirty_ = true;
+}
+
+Status NccKernelVk::add_texture(const NccTexture& texture, int* id) {
+  if (!texture.sizes.empty() && texture.sizes.back() > max_patch_)
+    return Status::Error("NCC texture size " + std::to_string(texture.sizes.back()) +
+                         " exceeds the Vulkan limit " + std::to_string(max_patch_) + " on " +
+                         device_->info().name);
+  Status s = atlas_.add(texture, id);
+  if (!s.ok()) return s;
+  place(*id);
+  return Status::Ok();
+}
+
+Status NccKernelVk::update_texture(int id, const cv::Mat& patch) {
+  Status s = atlas_.update(id, patch);
+  if (!s.ok()) return s;
+  place(id);
+  return Status::Ok();
+}
+
+Status NccKernelVk::remove_texture(int id) {
+  // The atlas bytes stay reserved for the id, which NccAtlas hands out again first.
+  return atlas_.remove(id);
+}
+
+Status NccKernelVk::sync_atlas() {
+  bool reallocated = false;
+  Status s = device_atlas_.reserve(std::max<size_t>(atlas_host_.size(), 4), &reallocated);
+  if (!s.ok()) return s;
+  if (reallocated) atlas_all_dirty_ = true;  // a new device buffer holds nothing yet
+  auto* dst = static_cast<uint8_t*>(device_atlas_.host());
+  if (atlas_all_dirty_) {
+    dirty_.assign(1, {0u, static_cast<uint32_t>(atlas_host_.size())});
+  }
+  for (const auto& [b, e] : dirty_) std::memcpy(dst + b, atlas_host_.data() + b, e - b);
+  return Status::Ok();
+}
+
+Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                        std::span<NccResult> results, const NccRunOptions& options,
+                        NccMaps* maps) {
+  if (results.size() < jobs.size())
+    return Status::Error("NCC run: " + std::to_string(results.size()) + " results for " +
+                         std::to_string(jobs.size()) + " jobs");
+  if (maps) {
+    maps->combined.assign(jobs.size(), cv::Mat());
+    maps->per_size.assign(jobs.size(), {});
+  }
+  if (jobs.empty()) return Status::Ok();
+  Status s = check_gray8(images);
+  if (!s.ok()) return s;
+
+  // Validate, clip (same rule as the CPU backend) and lay out the outputs.
+  std::vector<GpuJob> gpu;
+  std::vector<int> gpu_of(jobs.size(), -1);
+  std::vector<std::array<uint32_t, 4>> tiles;
+  std::vector<bool> used(images.size(), false);
+  uint64_t out_floats = 0;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const NccJob& job = jobs[i];
+    const std::string where = "NCC job " + std::to_string(i);
+    if (job.image < 0 || job.image >= static_cast<int>(images.size()))
+      return Status::Error(where + ": no image " + std::to_string(job.image));
+    const NccAtlasEntry* e = atlas_.find(job.texture);
+    if (!e) return Status::Error(where + ": no texture " + std::to_string(job.texture));
+    const cv::Mat& img = images[job.image];
+    if (e->side > img.cols || e->side > img.rows)
+      return Status::Error(where + ": texture " + std::to_string(job.texture) + " (" +
+                           std::to_string(e->side) + "x" + std::to_string(e->side) +
+                           ") is larger than image " + std::to_string(job.image) + " (" +
+                           std::to_string(img.cols) + "x" + std::to_string(img.rows) + ")");
+  }
+  compact();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const NccJob& job = jobs[i];
+    const NccAtlasEntry& e = *atlas_.find(job.texture);
+    const Slot& t = slots_[job.texture];
+    const cv::Mat& img = images[job.image];
+    const int K = static_cast<int>(e.sizes.size());
+    NccResult& r = results[i];
+    r = NccResult{};
+    r.window = clip_ncc_window(job.window, img.size(), e.side / 2);
+    r.n_sizes = K;
+    if (r.window.empty()) continue;
+
+    GpuJob g{};
+    g.image[1] = static_cast<uint32_t>(img.cols);
+    g.image[2] = static_cast<uint32_t>(img.rows);
+    g.image[3] = t.offset;
+    g.shape[0] = static_cast<uint32_t>(e.side);
+    g.shape[1] = static_cast<uint32_t>(K);
+    g.shape[2] = static_cast<uint32_t>(out_floats);
+    g.window[0] = r.window.x;
+    g.window[1] = r.window.y;
+    g.window[2] = r.window.width;
+    g.window[3] = r.window.height;
+    for (int k = 0; k < K; ++k) {
+      g.sizes[k] = static_cast<uint32_t>(e.sizes[k]);
+      g.sum_t[k] = t.sum_t[k];
+      g.var_t[k] = t.var_t[k];
+    }
+    const uint32_t index = static_cast<uint32_t>(gpu.size());
+    for (int y = 0; y < r.window.height; y += kTileY)
+      for (int x = 0; x < r.window.width; x += kTileX)
+        tiles.push_back({index, static_cast<uint32_t>(x), static_cast<uint32_t>(y), 0});
+    out_floats += uint64_t(1 + K) * r.window.area();
+    used[job.image] = true;
+    gpu_of[i] = static_cast<int>(index);
+    gpu.push_back(g);
+  }
+  if (gpu.empty()) return Status::Ok();  // nothing to score: no dispatch
+  const uint64_t max_range = device_->limits().maxStorageBufferRange;
+  if (out_floats * 4 > max_range)
+    return Status::Error("ncc run: maps of " + std::to_string(out_floats * 4) +
+                         " bytes exceed the device's storage buffer range");
+
+  // Host side of every buffer.
+  std::vector<uint32_t> offsets;
+  uint64_t image_bytes = 0;
+  s = pack_images(images, used, &images_, &offsets, &image_bytes);
+  if (!s.ok()) return s;
+  if (image_bytes > max_range) return Status::Error("ncc run: images exceed the device's storage buffer range");
+  for (size_t i = 0; i < jobs.size(); ++i)
+    if (gpu_of[i] >= 0) gpu[gpu_of[i]].image[0] = offsets[jobs[i].image];
+  const uint64_t job_bytes = gpu.size() * sizeof(GpuJob);
+  const uint64_t tile_bytes = tiles.size() * sizeof(tiles[0]);
+  s = jobs_.reserve(job_bytes);
+  if (s.ok()) s = tiles_.reserve(tile_bytes);
+  if (s.ok()) s = maps_.reserve(out_floats * 4);
+  if (s.ok()) s = sync_atlas();
+  if (!s.ok()) return s;
+  std::memcpy(jobs_.host(), gpu.data(), job_bytes);
+  std::memcpy(tiles_.host(), tiles.data(), tile_bytes);
+  // Buffers may have been reallocated by reserve(): rebinding is cheap, so always rebind.
+  const BufferRange ranges[] = {{images_.device_buffer(), images_.capacity()},
+                                {device_atlas_.device_buffer(), device_atlas_.capacity()},
+                                {jobs_.device_buffer(), jobs_.capacity()},
+                                {tiles_.device_buffer(), tiles_.capacity()},
+                                {maps_.device_buffer(), maps_.capacity()}};
+  pipeline_->bind(ranges);
+
+  // One command buffer: uploads, one dispatch, download.
+  s = sequence_->begin();
+  if (!s.ok()) return s;
+  VkCommandBuffer cmd = sequence_->cmd();
+  images_.record_upload(cmd, 0, image_bytes);
+  jobs_.record_upload(cmd, 0, job_bytes);
+  tiles_.record_upload(cmd, 0, tile_bytes);
+  uint64_t atlas_bytes = 0;
+  for (const auto& [b, e] : dirty_) {
+    device_atlas_.record_upload(cmd, b, e - b);
+    atlas_bytes += e - b;
+  }
+  if (!images_.unified())
+    sequence_->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  const uint32_t n_tiles = static_cast<uint32_t>(tiles.size());
+  pipeline_->record(cmd, &n_tiles, n_tiles);
+  if (!maps_.unified()) {
+    sequence_->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+    maps_.record_download(cmd, out_floats * 4);
+    sequence_->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  } else {
+    sequence_->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  }
+  s = sequence_->submit_and_wait();
+  if (!s.ok()) return s;
+  if (!dirty_.empty()) {
+    ++atlas_uploads_;
+    atlas_bytes_uploaded_ += atlas_bytes;
+  }
+  dirty_.clear();
+  atlas_all_dirty_ = false;
+
+  // Peak analysis on the host, shared with the CPU backend (ncc_peak.h).
+  const float* out = static_cast<const float*>(maps_.host());
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (gpu_of[i] < 0) continue;
+    const GpuJob& g = gpu[gpu_of[i]];
+    NccResult& r = results[i];
+    const int K = static_cast<int>(g.shape[1]);
+    const size_t plane = size_t(r.window.area());
+    const float* combined = out + g.shape[2];
+    std::array<const float*, kMaxNccSizes> per_size{};
+    for (int k = 0; k < K; ++k) per_size[k] = combined + (k + 1) * plane;
+    analyse_ncc_peak(combined, std::span<const float* const>(per_size.data(), K), r.window, &r);
+    r.valid = true;
+    if (!maps) continue;
+    const cv::Size shape = r.window.size();
+    if (options.want_maps)
+      maps->combined[i] = cv::Mat(shape, CV_32F, const_cast<float*>(combined)).clone();
+    if (options.want_size_maps)
+      for (int k = 0; k < K; ++k)
+        maps->per_size[i].push_back(cv::Mat(shape, CV_32F, const_cast<float*>(per_size[k])).clone());
+  }
+  return Status::Ok();
+}
+
+}  // namespace gazeflow::vk

@@ -1,0 +1,278 @@
+// Vulkan-specific checks of the kernel backend on lavapipe: device probing, validation-clean
+// runs, the texture atlas upload path and error handling (no GPU needed).
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "kernels/vk/device.h"
+#include "kernels/vk/ncc_vk.h"
+#include "kernels/vk/vk_kernels.h"
+
+namespace gazeflow::vk {
+namespace {
+
+constexpr const char* kLavapipeIcd = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
+
+// Sets an environment variable for one scope and restores the previous value.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    setenv(name, value, 1);
+  }
+  ~ScopedEnv() {
+    if (old_) setenv(name_, old_->c_str(), 1);
+    else unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+// Index of lavapipe among probe_devices(); points the loader at its ICD explicitly when the
+// default search finds nothing.
+int lavapipe_index() {
+  std::vector<DeviceInfo> devices;
+  if (!probe_devices(&devices).ok()) {
+    setenv("VK_ICD_FILENAMES", kLavapipeIcd, 1);
+    setenv("VK_DRIVER_FILES", kLavapipeIcd, 1);
+    if (!probe_devices(&devices).ok()) return -1;
+  }
+  for (size_t i = 0; i < devices.size(); ++i)
+    if (devices[i].software) return static_cast<int>(i);
+  return -1;
+}
+
+cv::Mat random_image(int w, int h, uint32_t seed) {
+  cv::Mat img(h, w, CV_8UC1);
+  cv::RNG rng(seed);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.5);
+  return img;
+}
+
+// cv::matchTemplate(TM_CCOEFF_NORMED) of size k of `patch` over the candidate centres `w`.
+cv::Mat reference_map(const cv::Mat& image, const cv::Mat& patch, int size, const cv::Rect& w) {
+  const int h = patch.rows / 2, hk = size / 2;
+  const cv::Mat templ = patch(cv::Rect(h - hk, h - hk, size, size));
+  const cv::Mat region = image(cv::Rect(w.x - hk, w.y - hk, w.width + 2 * hk, w.height + 2 * hk));
+  cv::Mat out;
+  cv::matchTemplate(region, templ, out, cv::TM_CCOEFF_NORMED);
+  return out;
+}
+
+class VulkanBackend : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    index_ = lavapipe_index();
+    ASSERT_GE(index_, 0) << "lavapipe (" << kLavapipeIcd << ") not found";
+    Status s = create_kernels(index_, /*validation=*/true, &set_);
+    ASSERT_TRUE(s.ok()) << s.message();
+    ASSERT_TRUE(set_.validation_messages);
+    ncc_ = dynamic_cast<NccKernelVk*>(set_.ncc.get());
+    ASSERT_NE(ncc_, nullptr);
+  }
+  void TearDown() override {
+    if (set_.validation_messages)
+      EXPECT_EQ(set_.validation_messages(), 0) << "Vulkan validation layer reported messages";
+  }
+  int index_ = -1;
+  KernelSet set_;
+  NccKernelVk* ncc_ = nullptr;
+};
+
+TEST(VulkanProbe, ListsLavapipeAsSoftware) {
+  ASSERT_GE(lavapipe_index(), 0);
+  std::vector<DeviceInfo> devices;
+  ASSERT_TRUE(probe_devices(&devices).ok());
+  bool found = false;
+  for (const auto& d : devices)
+    if (d.software && d.name.find("llvmpipe") != std::string::npos) {
+      found = true;
+      EXPECT_GE(d.api_version, static_cast<uint32_t>(VK_API_VERSION_1_2));
+    }
+  EXPECT_TRUE(found) << "no software device named llvmpipe";
+}
+
+TEST(VulkanProbe, BadDeviceIndexIsAnError) {
+  ASSERT_GE(lavapipe_index(), 0);
+  for (int bad : {-1, 99}) {
+    KernelSet set;
+    Status s = create_kernels(bad, false, &set);
+    EXPECT_FALSE(s.ok()) << bad;
+    EXPECT_NE(s.message().find("out of range"), std::string::npos) << s.message();
+    EXPECT_FALSE(set.ncc);
+  }
+}
+
+TEST(VulkanProbe, MissingDriverIsAnErrorNotACrash) {
+  ScopedEnv a("VK_ICD_FILENAMES", "/nonexistent/gazeflow_icd.json");
+  ScopedEnv b("VK_DRIVER_FILES", "/nonexistent/gazeflow_icd.json");
+  std::vector<DeviceInfo> devices;
+  Status s = probe_devices(&devices);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("no Vulkan device found"), std::string::npos) << s.message();
+  KernelSet set;
+  EXPECT_FALSE(create_kernels(0, false, &set).ok());
+}
+
+// Many jobs over two images in one batch: every per-size map matches matchTemplate and the
+// results come back in job order; then a projections run. No validation message at all.
+TEST_F(VulkanBackend, BatchMatchesMatchTemplateWithoutValidationMessages) {
+  EXPECT_NE(set_.device.find("software"), std::string::npos) << set_.device;
+  std::vector<cv::Mat> images = {random_image(320, 240, 1), random_image(300, 220, 2)};
+  const std::vector<int> sizes = {21, 41, 61};
+  std::vector<NccJob> jobs;
+  std::vector<cv::Mat> patches;
+  cv::RNG rng(7);
+  for (int i = 0; i < 8; ++i) {
+    const int x = rng.uniform(40, 260), y = rng.uniform(40, 180);
+    NccTexture t{images[0](cv::Rect(x - 30, y - 30, 61, 61)).clone(), sizes};
+    int id;
+    ASSERT_TRUE(ncc_->add_texture(t, &id).ok());
+    patches.push_back(t.patch);
+    jobs.push_back({i % 2, id, cv::Rect(x - 9 + i, y - 7, 19 - i, 13 + i)});
+  }
+  std::vector<NccResult> results(jobs.size());
+  NccRunOptions o;
+  o.want_maps = o.want_size_maps = true;
+  NccMaps maps;
+  Status s = ncc_->run(images, jobs, results, o, &maps);
+  ASSERT_TRUE(s.ok()) << s.message();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const NccResult& r = results[i];
+    ASSERT_TRUE(r.valid) << i;
+    EXPECT_EQ(r.window.size(), jobs[i].window.size()) << i;  // inside: nothing clipped
+    ASSERT_EQ(maps.per_size[i].size(), sizes.size());
+    cv::Mat sum = cv::Mat::zeros(r.window.size(), CV_32F);
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      const cv::Mat ref = reference_map(images[jobs[i].image], patches[i], sizes[k], r.window);
+      EXPECT_LE(cv::norm(ref, maps.per_size[i][k], cv::NORM_INF), 1e-3) << "job " << i << " k " << k;
+      sum += maps.per_size[i][k];
+    }
+    EXPECT_LE(cv::norm(sum, maps.combined[i], cv::NORM_INF), 1e-5) << i;
+  }
+  // The texture cut from image 0 is found where it was cut (jobs on image 0 contain it).
+  EXPECT_NEAR(results[0].score, 3.0f, 1e-4);
+
+  std::vector<ProjectionJob> pjobs = {{0, {10, 20, 64, 32}}, {1, {250, 200, 100, 100}}};
+  std::vector<ProjectionResult> pres(2);
+  ASSERT_TRUE(set_.projections->run(images, pjobs, pres).ok());
+  ASSERT_EQ(pres[1].rect, cv::Rect(250, 200, 50, 20));
+  for (size_t i = 0; i < pjobs.size(); ++i) {
+    cv::Mat rows, cols;
+    cv::reduce(images[pjobs[i].image](pres[i].rect), rows, 1, cv::REDUCE_AVG, CV_64F);
+    cv::reduce(images[pjobs[i].image](pres[i].rect), cols, 0, cv::REDUCE_AVG, CV_64F);
+    ASSERT_EQ(pres[i].row_means.size(), static_cast<size_t>(rows.rows));
+    ASSERT_EQ(pres[i].col_means.size(), static_cast<size_t>(cols.cols));
+    for (int y = 0; y < rows.rows; ++y) EXPECT_NEAR(pres[i].row_means[y], rows.at<double>(y), 1e-4);
+    for (int x = 0; x < cols.cols; ++x) EXPECT_NEAR(pres[i].col_means[x], cols.at<double>(x), 1e-4);
+  }
+}
+
+// The zero-message checks mean something only if the messenger counts: a buffer without
+// usage flags is invalid usage (harmless to the driver), which the layer must report.
+TEST(VulkanValidation, CounterSeesInvalidUsage) {
+  const int index = lavapipe_index();
+  ASSERT_GE(index, 0);
+  KernelSet set;
+  ASSERT_TRUE(create_kernels(index, true, &set).ok());
+  ASSERT_EQ(set.validation_messages(), 0);
+  auto device = std::static_pointer_cast<Device>(set.device_handle);
+  auto info = vk_struct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
+  info.size = 64;
+  info.usage = 0;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  vkCreateBuffer(device->handle(), &info, nullptr, &buffer);
+  if (buffer != VK_NULL_HANDLE) vkDestroyBuffer(device->handle(), buffer, nullptr);
+  EXPECT_GT(set.validation_messages(), 0);
+}
+
+TEST_F(VulkanBackend, AtlasIsUploadedOnlyWhenItChanged) {
+  cv::Mat img = random_image(200, 160, 3);
+  NccTexture a{img(cv::Rect(30, 30, 41, 41)).clone(), {21, 41}};
+  NccTexture b{img(cv::Rect(120, 90, 41, 41)).clone(), {21, 41}};
+  int ia, ib;
+  ASSERT_TRUE(ncc_->add_texture(a, &ia).ok());
+  ASSERT_TRUE(ncc_->add_texture(b, &ib).ok());
+  std::vector<NccJob> jobs = {{0, ia, cv::Rect(40, 40, 30, 30)}, {0, ib, cv::Rect(130, 100, 20, 20)}};
+  std::vector<NccResult> r(2);
+  auto run = [&] {
+    Status s = ncc_->run(std::span<const cv::Mat>(&img, 1), jobs, r);
+    ASSERT_TRUE(s.ok()) << s.message();
+  };
+  EXPECT_EQ(ncc_->atlas_uploads(), 0);
+  run();
+  EXPECT_EQ(ncc_->atlas_uploads(), 1);
+  EXPECT_EQ(r[0].peak, cv::Point(50, 50));
+  EXPECT_EQ(r[1].peak, cv::Point(140, 110));
+  const uint64_t bytes = ncc_->atlas_bytes_uploaded();
+  run();
+  run();
+  EXPECT_EQ(ncc_->atlas_uploads(), 1) << "unchanged atlas uploaded again";
+  EXPECT_EQ(ncc_->atlas_bytes_uploaded(), bytes);
+
+  // Swap texture a for the patch at (140, 110): only its bytes go up, and results change.
+  ASSERT_TRUE(ncc_->update_texture(ia, b.patch).ok());
+  jobs[0].window = cv::Rect(120, 95, 30, 30);
+  run();
+  EXPECT_EQ(ncc_->atlas_uploads(), 2);
+  EXPECT_EQ(ncc_->atlas_bytes_uploaded() - bytes, static_cast<uint64_t>((41 * 41 + 3) / 4 * 4));
+  EXPECT_EQ(r[0].peak, cv::Point(140, 110));
+  EXPECT_NEAR(r[0].score, 2.0f, 1e-4);
+
+  // Removing does not upload; the freed id and its bytes are reused by the next add.
+  ASSERT_TRUE(ncc_->remove_texture(ib).ok());
+  jobs.resize(1);
+  run();
+  EXPECT_EQ(ncc_->atlas_uploads(), 2);
+  int ic;
+  ASSERT_TRUE(ncc_->add_texture(a, &ic).ok());
+  EXPECT_EQ(ic, ib);
+  jobs[0] = {0, ic, cv::Rect(40, 40, 30, 30)};
+  run();
+  EXPECT_EQ(ncc_->atlas_uploads(), 3);
+  EXPECT_EQ(r[0].peak, cv::Point(50, 50));
+}
+
+TEST_F(VulkanBackend, EmptyBatchesDispatchNothing) {
+  std::vector<NccResult> r;
+  EXPECT_TRUE(ncc_->run({}, {}, r).ok());
+  // Only a window entirely outside: no candidate, no dispatch, so the atlas stays pending.
+  cv::Mat img = random_image(100, 100, 4);
+  int id;
+  ASSERT_TRUE(ncc_->add_texture({img(cv::Rect(0, 0, 21, 21)).clone(), {21}}, &id).ok());
+  NccJob j{0, id, cv::Rect(500, 500, 5, 5)};
+  r.resize(1);
+  ASSERT_TRUE(ncc_->run(std::span<const cv::Mat>(&img, 1), std::span<const NccJob>(&j, 1), r).ok());
+  EXPECT_FALSE(r[0].valid);
+  EXPECT_EQ(ncc_->atlas_uploads(), 0);
+}
+
+TEST_F(VulkanBackend, TextureBeyondTheSharedMemoryTileIsRejected) {
+  const int side = ncc_->max_patch() + 2;
+  int id;
+  Status s = ncc_->add_texture({cv::Mat(side, side, CV_8UC1, cv::Scalar(3)), {side}}, &id);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("exceeds"), std::string::npos) << s.message();
+  EXPECT_GE(ncc_->max_patch(), 91) << "stereo patches (91 px) must fit";
+}
+
+TEST_F(VulkanBackend, TextureLargerThanImageNamesJobAndTexture) {
+  cv::Mat small = random_image(40, 40, 5);
+  int id;
+  ASSERT_TRUE(ncc_->add_texture({cv::Mat(61, 61, CV_8UC1, cv::Scalar(9)), {21, 61}}, &id).ok());
+  NccJob j{0, id, cv::Rect(0, 0, 10, 10)};
+  std::vector<NccResult> r(1);
+  Status s = ncc_->run(std::span<const cv::Mat>(&small, 1), std::span<const NccJob>(&j, 1), r);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("job 0"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("texture " + std::to_string(id)), std::string::npos) << s.message();
+}
+
+}  // namespace
+}  // namespace gazeflow::vk
