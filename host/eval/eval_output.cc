@@ -1,0 +1,189 @@
+// eval.json writer and stdout table.
+#include "host/eval/eval_output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "host/io/json.h"
+
+namespace gazeflow {
+namespace {
+
+void write_stats(json::JsonWriter& w, const char* key, const ErrorStats& s) {
+  w.key(key).begin_object();
+  w.key("frames").value(s.count);
+  w.key("mean").value(s.mean);
+  w.key("median").value(s.median);
+  w.key("p95").value(s.p95);
+  w.key("max").value(s.max);
+  w.end_object();
+}
+
+void write_bins(json::JsonWriter& w, const char* key, const std::vector<BinError>& bins) {
+  w.key(key).begin_array();
+  for (const auto& b : bins) {
+    w.begin_object();
+    w.key("bin").value(b.bin);
+    w.key("frames").value(b.frames);
+    w.key("mean_abs_err").value(b.mean_abs_err);
+    w.key("thesis").value(b.thesis);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+std::string fmt(double v, const char* spec = "%.2f") {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, spec, v);
+  return buf;
+}
+
+// snprintf for string fields only; `f` has at most five %s conversions.
+void append(std::string* out, const char* f, const std::string& a, const std::string& b = "",
+            const std::string& c = "", const std::string& d = "", const std::string& e = "") {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, f, a.c_str(), b.c_str(), c.c_str(), d.c_str(), e.c_str());
+  *out += buf;
+}
+
+}  // namespace
+
+std::string eval_report_json(const EvalReport& r) {
+  json::JsonWriter w;
+  w.begin_object();
+  if (r.init_frame >= 0) w.key("init_frame").value(r.init_frame);
+  else w.key("init_frame").null();
+  w.key("frames").begin_object();
+  w.key("truth").value(r.truth_frames);
+  w.key("poses").value(r.pose_frames);
+  w.key("matched").value(r.matched_frames);
+  w.key("truth_without_pose").value(r.truth_without_pose);
+  w.key("poses_without_truth").value(r.poses_without_truth);
+  w.key("after_init").value(r.frames_after_init);
+  w.key("success").value(r.success_frames);
+  w.end_object();
+  w.key("success_rate").value(r.success_rate);
+  w.key("lost_fraction").value(r.loss.lost_fraction);
+  write_stats(w, "geodesic_deg", r.geodesic_deg);
+  w.key("table").begin_object();
+  write_bins(w, "yaw", r.yaw);
+  write_bins(w, "pitch", r.pitch);
+  write_bins(w, "roll", r.roll);
+  w.end_object();
+  w.key("translation_mm").begin_object();
+  w.key("frames").value(r.translation.residual_mm.count);
+  w.key("mean").value(r.translation.residual_mm.mean);
+  w.key("median").value(r.translation.residual_mm.median);
+  w.key("p95").value(r.translation.residual_mm.p95);
+  w.key("max").value(r.translation.residual_mm.max);
+  w.key("head_offset_mm").begin_array();
+  for (int i = 0; i < 3; ++i) w.value(r.translation.head_offset_mm[i]);
+  w.end_array();
+  w.end_object();
+  w.key("loss").begin_object();
+  w.key("frames").value(r.loss.frames);
+  w.key("lost_frames").value(r.loss.lost_frames);
+  w.key("lost_fraction").value(r.loss.lost_fraction);
+  w.key("events").value(r.loss.events);
+  w.key("recovered").value(r.loss.recovered);
+  w.key("recover_mean_s").value(r.loss.recover_mean_s);
+  w.key("recover_max_s").value(r.loss.recover_max_s);
+  w.end_object();
+  w.key("zones");
+  if (!r.zones.available) {
+    w.null();
+  } else {
+    w.begin_object();
+    w.key("frames").value(r.zones.frames);
+    w.key("correct").value(r.zones.correct);
+    w.key("accuracy").value(r.zones.accuracy);
+    w.key("labels").begin_array();
+    for (const auto& l : r.zones.labels) w.value(l);
+    w.end_array();
+    w.key("confusion").begin_array();  // rows: truth, columns: estimate
+    for (const auto& row : r.zones.confusion) {
+      w.begin_array();
+      for (int c : row) w.value(c);
+      w.end_array();
+    }
+    w.end_array();
+    w.end_object();
+  }
+  w.key("blinks");
+  if (!r.blinks.available) {
+    w.null();
+  } else {
+    w.begin_object();
+    w.key("truth_blinks").value(r.blinks.truth_blinks);
+    w.key("estimated_blinks").value(r.blinks.estimated_blinks);
+    w.key("truth_detected").value(r.blinks.truth_detected);
+    w.key("estimated_matched").value(r.blinks.estimated_matched);
+    w.key("precision").value(r.blinks.precision);
+    w.key("recall").value(r.blinks.recall);
+    w.end_object();
+  }
+  w.end_object();
+  return w.str();
+}
+
+std::string format_eval_table(const EvalReport& r) {
+  std::string o;
+  append(&o, "init frame %s; frames: truth %s, poses %s, matched %s\n",
+         r.init_frame >= 0 ? std::to_string(r.init_frame) : "none (no model created)",
+         std::to_string(r.truth_frames), std::to_string(r.pose_frames),
+         std::to_string(r.matched_frames));
+  if (r.truth_without_pose || r.poses_without_truth)
+    append(&o, "unmatched: %s truth frames without a pose row, %s pose rows without truth\n",
+           std::to_string(r.truth_without_pose), std::to_string(r.poses_without_truth));
+  append(&o, "success after init: %s%% of %s frames\n", fmt(100 * r.success_rate, "%.1f"),
+         std::to_string(r.frames_after_init));
+  o += "\nMean absolute error (deg) by |true relative angle| (thesis Table 7.1, with BA)\n";
+  append(&o, "  %-6s %-9s %8s %8s %8s\n", "angle", "bin", "frames", "error", "thesis");
+  const std::pair<const char*, const std::vector<BinError>*> rows[] = {
+      {"yaw", &r.yaw}, {"pitch", &r.pitch}, {"roll", &r.roll}};
+  for (const auto& [name, bins] : rows)
+    for (const auto& b : *bins)
+      append(&o, "  %-6s %-9s %8s %8s %8s\n", name, b.bin, std::to_string(b.frames),
+             fmt(b.mean_abs_err), fmt(b.thesis));
+  o += "\n";
+  const auto& g = r.geodesic_deg;
+  append(&o, "geodesic rotation error (deg): mean %s  median %s  p95 %s  (%s frames)\n",
+         fmt(g.mean), fmt(g.median), fmt(g.p95), std::to_string(g.count));
+  const auto& t = r.translation;
+  append(&o, "translation error (mm, head offset removed): mean %s  median %s  p95 %s\n",
+         fmt(t.residual_mm.mean), fmt(t.residual_mm.median), fmt(t.residual_mm.p95));
+  append(&o, "  fitted model-centre offset in the head frame (mm): %s %s %s\n",
+         fmt(t.head_offset_mm[0], "%.1f"), fmt(t.head_offset_mm[1], "%.1f"),
+         fmt(t.head_offset_mm[2], "%.1f"));
+  append(&o, "lost frames: %s%% (%s of %s)\n", fmt(100 * r.loss.lost_fraction, "%.1f"),
+         std::to_string(r.loss.lost_frames), std::to_string(r.loss.frames));
+  append(&o, "  %s loss events, %s recovered, recovery mean %s s max %s s\n",
+         std::to_string(r.loss.events), std::to_string(r.loss.recovered),
+         fmt(r.loss.recover_mean_s), fmt(r.loss.recover_max_s));
+  if (r.zones.available) {
+    append(&o, "zone accuracy: %s%% of %s frames with a true zone\n",
+           fmt(100 * r.zones.accuracy, "%.1f"), std::to_string(r.zones.frames));
+    size_t width = 0;
+    for (const auto& l : r.zones.labels) width = std::max(width, l.size());
+    o += "  confusion (rows truth, columns estimate):\n  " + std::string(width + 5, ' ');
+    for (size_t c = 0; c < r.zones.labels.size(); ++c)
+      append(&o, " %6s", std::string("c").append(std::to_string(c)));
+    o += "\n";
+    for (size_t i = 0; i < r.zones.labels.size(); ++i) {
+      const auto& l = r.zones.labels[i];
+      append(&o, "  c%-2s %s", std::to_string(i), l + std::string(width - l.size(), ' '));
+      for (int n : r.zones.confusion[i]) append(&o, " %6s", std::to_string(n));
+      o += "\n";
+    }
+  }
+  if (r.blinks.available) {
+    append(&o, "blinks: precision %s  recall %s  (%s true, %s detected)\n",
+           fmt(r.blinks.precision), fmt(r.blinks.recall), std::to_string(r.blinks.truth_blinks),
+           std::to_string(r.blinks.estimated_blinks));
+  }
+  return o;
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,187 @@
+// Frame matching and the scoring loop of `gazeflow eval`; file reading and eval.json.
+#include "host/eval/evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "engine/geometry/rotation.h"
+#include "host/eval/eval_output.h"
+#include "host/eval/event_metrics.h"
+#include "host/eval/rotation_metrics.h"
+#include "host/eval/translation_metrics.h"
+#include "host/eval/zone_metrics.h"
+#include "host/io/atomic_file.h"
+#include "host/io/json.h"
+
+namespace gazeflow {
+namespace {
+
+template <class Row>
+Status index_by_frame(const std::vector<Row>& rows, const std::string& source,
+                      std::map<int, const Row*>* out) {
+  for (const auto& r : rows)
+    if (!out->emplace(r.frame, &r).second)
+      return Status::Error(source + ": frame " + std::to_string(r.frame) + " appears twice");
+  return Status::Ok();
+}
+
+// Mean of the eyes the estimate reports; NaN when neither is known.
+double estimated_eye_open(const PoseRow& p) {
+  const bool r = !std::isnan(p.eye_open_right), l = !std::isnan(p.eye_open_left);
+  if (r && l) return 0.5 * (p.eye_open_right + p.eye_open_left);
+  if (r) return p.eye_open_right;
+  if (l) return p.eye_open_left;
+  return std::nan("");
+}
+
+bool finite3(double x, double y, double z) {
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+}
+
+}  // namespace
+
+bool EvalOptions::Check(std::string* error) const {
+  if (!(lost_geodesic_deg > 0)) { *error = "lost_geodesic_deg must be > 0"; return false; }
+  if (!(blink_eye_open_below > 0 && blink_eye_open_below <= 1)) {
+    *error = "blink_eye_open_below must be in (0, 1]";
+    return false;
+  }
+  if (blink_match_tolerance_frames < 0) {
+    *error = "blink_match_tolerance_frames must be >= 0";
+    return false;
+  }
+  return true;
+}
+
+Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseRow>& poses,
+                     int init_frame, const EvalOptions& options, EvalReport* report,
+                     const EvalSources& sources) {
+  std::string why;
+  if (!options.Check(&why)) return Status::Error("eval options: " + why);
+  std::map<int, const TruthRow*> truth_at;
+  std::map<int, const PoseRow*> pose_at;
+  Status s;
+  if (!(s = index_by_frame(truth, sources.truth, &truth_at))) return s;
+  if (!(s = index_by_frame(poses, sources.poses, &pose_at))) return s;
+
+  EvalReport r;
+  r.init_frame = init_frame < 0 ? -1 : init_frame;
+  r.truth_frames = static_cast<int>(truth.size());
+  r.pose_frames = static_cast<int>(poses.size());
+  for (const auto& [f, p] : pose_at) {
+    if (truth_at.count(f)) ++r.matched_frames;
+    else ++r.poses_without_truth;
+  }
+  r.truth_without_pose = r.truth_frames - r.matched_frames;
+
+  const bool have_model = r.init_frame >= 0;
+  cv::Matx33d R_init = cv::Matx33d::eye();
+  if (have_model) {
+    auto it = truth_at.find(r.init_frame);
+    if (it == truth_at.end())
+      return Status::Error(sources.summary + ": init_frame " + std::to_string(r.init_frame) +
+                           " has no row in " + sources.truth);
+    R_init = truth_rotation(*it->second);
+  }
+
+  BinAccumulator yaw(thesis_yaw_bins()), pitch(thesis_pitch_bins()), roll(thesis_roll_bins());
+  std::vector<double> geodesic, times, truth_open, est_open;
+  std::vector<bool> lost;
+  std::vector<std::string> truth_zone, est_zone;
+  std::vector<TranslationSample> translation;
+  // The truth timeline from model creation on (std::map iterates in frame order).
+  for (auto it = truth_at.lower_bound(std::max(r.init_frame, 0)); it != truth_at.end(); ++it) {
+    const TruthRow& t = *it->second;
+    auto pit = pose_at.find(it->first);
+    const PoseRow* p = pit == pose_at.end() ? nullptr : pit->second;
+    ++r.frames_after_init;
+    bool good = false;
+    // A row claiming success without a full rotation is a failed frame, not a crash.
+    if (have_model && p && p->success && finite3(p->yaw_deg, p->pitch_deg, p->roll_deg)) {
+      ++r.success_frames;
+      const cv::Matx33d R_gt = truth_rotation(t);
+      const cv::Matx33d R_gt_rel = relative_rotation(R_gt, R_init);
+      const YawPitchRoll gt = ypr_from_rotation(R_gt_rel);
+      // Both sides go through the same decomposition, so an estimate written with another
+      // but equivalent angle triple (e.g. |pitch| > 90) is compared like for like.
+      const cv::Matx33d R_est = rotation_from_ypr({p->yaw_deg, p->pitch_deg, p->roll_deg});
+      const YawPitchRoll est = ypr_from_rotation(R_est);
+      const double err = rotation_angle_deg(R_est, R_gt_rel);
+      geodesic.push_back(err);
+      yaw.add(gt.yaw_deg, est.yaw_deg);  // Table 7.1: each angle binned by its own range
+      pitch.add(gt.pitch_deg, est.pitch_deg);
+      roll.add(gt.roll_deg, est.roll_deg);
+      good = err <= options.lost_geodesic_deg;
+      if (finite3(p->tx_mm, p->ty_mm, p->tz_mm))
+        translation.push_back({R_gt, {t.tx_mm, t.ty_mm, t.tz_mm}, {p->tx_mm, p->ty_mm, p->tz_mm}});
+    }
+    times.push_back(t.time_s);
+    lost.push_back(!good);
+    truth_open.push_back(t.eye_open);
+    est_open.push_back(p ? estimated_eye_open(*p) : std::nan(""));
+    truth_zone.push_back(t.zone);
+    est_zone.push_back(p ? p->zone : std::string());
+  }
+  if (r.frames_after_init > 0)
+    r.success_rate = static_cast<double>(r.success_frames) / r.frames_after_init;
+  r.yaw = yaw.result();
+  r.pitch = pitch.result();
+  r.roll = roll.result();
+  r.geodesic_deg = summarize_errors(std::move(geodesic));
+  r.translation = translation_errors(translation);
+  r.loss = loss_and_recovery(times, lost);
+
+  const bool truth_zones = std::any_of(truth.begin(), truth.end(),
+                                       [](const TruthRow& t) { return !t.zone.empty(); });
+  const bool est_zones = std::any_of(poses.begin(), poses.end(),
+                                     [](const PoseRow& p) { return !p.zone.empty(); });
+  if (truth_zones && est_zones) {
+    r.zones = zone_confusion(truth_zone, est_zone);
+    r.zones.available = true;
+  }
+  const bool est_eyes = std::any_of(poses.begin(), poses.end(), [](const PoseRow& p) {
+    return !std::isnan(estimated_eye_open(p));
+  });
+  if (est_eyes) {
+    r.blinks = blink_scores(truth_open, est_open, options);
+    r.blinks.available = true;
+  }
+  *report = std::move(r);
+  return Status::Ok();
+}
+
+Status read_init_frame(const std::string& summary_path, int* init_frame) {
+  json::Value doc;
+  Status s = json::parse_file(summary_path, &doc);
+  if (!s) return s;
+  const json::Value* v = doc.find("init_frame");
+  if (!v) return Status::Error(summary_path + ": missing key 'init_frame'");
+  if (v->is_null()) {
+    *init_frame = -1;
+    return Status::Ok();
+  }
+  if (!v->is_number() || v->number != std::floor(v->number) || std::fabs(v->number) > 1e9)
+    return Status::Error(summary_path + ": key 'init_frame' must be an integer or null");
+  *init_frame = v->number < 0 ? -1 : static_cast<int>(v->number);
+  return Status::Ok();
+}
+
+Status evaluate(const std::string& session_dir, const std::string& out_dir, EvalReport* report,
+                const EvalOptions& options) {
+  EvalSources src;
+  src.truth = session_dir + "/truth.csv";
+  src.poses = out_dir + "/poses.csv";
+  src.summary = out_dir + "/summary.json";
+  std::vector<TruthRow> truth;
+  std::vector<PoseRow> poses;
+  int init_frame = -1;
+  Status s;
+  if (!(s = read_truth_csv(src.truth, &truth))) return s;
+  if (!(s = read_poses_csv(src.poses, &poses))) return s;
+  if (!(s = read_init_frame(src.summary, &init_frame))) return s;
+  if (!(s = evaluate_rows(truth, poses, init_frame, options, report, src))) return s;
+  return write_file_atomic(out_dir + "/eval.json", eval_report_json(*report));
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,194 @@
+// evaluate() and `gazeflow eval` on files: eval.json keys other tools read, and one-line
+// errors naming the file for malformed or missing inputs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "host/eval/evaluator.h"
+#include "host/io/json.h"
+#include "tests/host/eval/eval_fixtures.h"
+
+namespace gazeflow {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// SESSION/truth.csv and OUT/{poses.csv, summary.json} of a perfect run initialised at `init`.
+struct SessionFiles {
+  explicit SessionFiles(const std::string& name)
+      : root(name), session(root.path() / "session"), out(root.path() / "out") {}
+  testing::ScopedDir root;
+  fs::path session, out;
+};
+
+std::unique_ptr<SessionFiles> write_session(const std::string& name, int frames, int init) {
+  auto files = std::make_unique<SessionFiles>(name);
+  SessionFiles& f = *files;
+  fs::create_directories(f.session);
+  fs::create_directories(f.out);
+  const auto truth = testing::make_truth(frames);
+  std::string t = std::string(kTruthHeader) + "\n";
+  for (const auto& r : truth) t += format_truth_row(r) + "\n";
+  write_text(f.session / "truth.csv", t);
+  std::string p = std::string(kPosesHeader) + "\n";
+  for (const auto& r : testing::poses_from_truth(truth, init)) p += format_pose_row(r) + "\n";
+  write_text(f.out / "poses.csv", p);
+  write_text(f.out / "summary.json", "{\"frames\": " + std::to_string(frames) +
+                                         ", \"init_frame\": " + std::to_string(init) + "}\n");
+  return files;
+}
+
+TEST(EvalFiles, WritesEvalJsonWithTheKeysToolsRead) {
+  const auto files = write_session("keys", 400, 7);
+  const SessionFiles& f = *files;
+  EvalReport report;
+  const Status s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_TRUE(s.ok()) << s.message();
+  json::Value v;
+  ASSERT_TRUE(json::parse_file((f.out / "eval.json").string(), &v).ok());
+  EXPECT_EQ(v.find("init_frame")->number, 7);
+  EXPECT_EQ(v.find("success_rate")->number, 1.0);
+  const auto* geo = v.find("geodesic_deg");
+  ASSERT_NE(geo, nullptr);
+  for (const char* k : {"mean", "median", "p95"}) {
+    ASSERT_NE(geo->find(k), nullptr) << k;
+    EXPECT_NEAR(geo->find(k)->number, 0.0, 1e-5) << k;
+  }
+  const auto* table = v.find("table");
+  ASSERT_NE(table, nullptr);
+  const std::pair<const char*, std::vector<double>> expected[] = {
+      {"yaw", {0.98, 1.54, 3.04, 8.54}}, {"pitch", {1.81, 4.70, 6.34}}, {"roll", {1.16, 1.75}}};
+  for (const auto& [axis, thesis] : expected) {
+    const auto* rows = table->find(axis);
+    ASSERT_NE(rows, nullptr) << axis;
+    ASSERT_EQ(rows->array.size(), thesis.size()) << axis;
+    for (size_t i = 0; i < thesis.size(); ++i) {
+      const auto& b = rows->array[i];
+      EXPECT_EQ(b.find("thesis")->number, thesis[i]);
+      ASSERT_NE(b.find("bin"), nullptr);
+      ASSERT_NE(b.find("frames"), nullptr);
+      ASSERT_NE(b.find("mean_abs_err"), nullptr);
+    }
+  }
+  EXPECT_EQ(table->find("yaw")->array[0].find("bin")->string, "[0,15)");
+  EXPECT_EQ(table->find("yaw")->array[3].find("bin")->string, "[45,90]");
+  EXPECT_NE(v.find("translation_mm"), nullptr);
+  EXPECT_EQ(v.find("lost_fraction")->number, 0.0);
+  EXPECT_TRUE(v.find("zones")->is_object());
+  EXPECT_TRUE(v.find("blinks")->is_object());
+  EXPECT_EQ(v.find("frames")->find("after_init")->number, 393);
+}
+
+TEST(EvalFiles, MalformedPosesNamesTheLine) {
+  const auto files = write_session("malformed", 50, 0);
+  const SessionFiles& f = *files;
+  std::string text = read_text(f.out / "poses.csv");
+  // Corrupt the yaw of the 4th data row (line 5 of the file).
+  size_t pos = 0;
+  for (int line = 1; line < 5; ++line) pos = text.find('\n', pos) + 1;
+  size_t field = pos;
+  for (int c = 0; c < 4; ++c) field = text.find(',', field) + 1;
+  text.insert(field, "x");
+  write_text(f.out / "poses.csv", text);
+  EvalReport report;
+  const Status s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("poses.csv:5:"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("yaw_deg"), std::string::npos) << s.message();
+  EXPECT_EQ(s.message().find('\n'), std::string::npos);
+  EXPECT_FALSE(fs::exists(f.out / "eval.json"));
+}
+
+TEST(EvalFiles, MissingSummaryIsAnError) {
+  const auto files = write_session("nosummary", 30, 0);
+  const SessionFiles& f = *files;
+  fs::remove(f.out / "summary.json");
+  EvalReport report;
+  const Status s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), (f.out / "summary.json").string() + ": cannot open");
+}
+
+TEST(EvalFiles, SummaryWithoutInitFrameIsAnError) {
+  const auto files = write_session("noinit", 30, 0);
+  const SessionFiles& f = *files;
+  write_text(f.out / "summary.json", "{\"frames\": 30}");
+  EvalReport report;
+  Status s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("missing key 'init_frame'"), std::string::npos) << s.message();
+  write_text(f.out / "summary.json", "{\"init_frame\": \"three\"}");
+  s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("must be an integer"), std::string::npos) << s.message();
+  write_text(f.out / "summary.json", "{\"init_frame\": 3");
+  s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("summary.json: JSON error"), std::string::npos) << s.message();
+}
+
+TEST(EvalFiles, NullInitFrameScoresAsNoModel) {
+  const auto files = write_session("nullinit", 30, 0);
+  const SessionFiles& f = *files;
+  write_text(f.out / "summary.json", "{\"init_frame\": null}");
+  EvalReport report;
+  const Status s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_TRUE(s.ok()) << s.message();
+  EXPECT_EQ(report.init_frame, -1);
+  EXPECT_EQ(report.success_rate, 0.0);
+}
+
+TEST(EvalFiles, MissingTruthIsAnError) {
+  const auto files = write_session("notruth", 30, 0);
+  const SessionFiles& f = *files;
+  fs::remove(f.session / "truth.csv");
+  EvalReport report;
+  const Status s = evaluate(f.session.string(), f.out.string(), &report);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), (f.session / "truth.csv").string() + ": cannot open");
+}
+
+int run(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(GAZEFLOW_BINARY) + " " + args + " >" + log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(EvalCli, PrintsTableAndWritesJson) {
+  const auto files = write_session("cli", 200, 3);
+  const SessionFiles& f = *files;
+  const fs::path log = f.out.parent_path() / "log.txt";
+  ASSERT_EQ(run("eval " + f.session.string() + " " + f.out.string(), log), 0) << read_text(log);
+  const std::string out = read_text(log);
+  EXPECT_NE(out.find("thesis"), std::string::npos) << out;
+  EXPECT_NE(out.find("[45,90]"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(f.out / "eval.json"));
+}
+
+TEST(EvalCli, BadInputExitsNonZeroWithOneLine) {
+  const auto files = write_session("clibad", 20, 0);
+  const SessionFiles& f = *files;
+  fs::remove(f.out / "poses.csv");
+  const fs::path log = f.out.parent_path() / "log.txt";
+  EXPECT_EQ(run("eval " + f.session.string() + " " + f.out.string(), log), 1);
+  const std::string out = read_text(log);
+  EXPECT_EQ(out, "gazeflow eval: " + (f.out / "poses.csv").string() + ": cannot open\n");
+  EXPECT_EQ(run("eval " + f.session.string(), log), 2);
+}
+
+}  // namespace
+}  // namespace gazeflow

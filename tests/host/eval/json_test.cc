@@ -1,0 +1,86 @@
+// host/io/json: the writer's escaping, null for non-finite numbers, and the reader.
+#include "host/io/json.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace gazeflow::json {
+namespace {
+
+TEST(JsonWriter, CompactDocument) {
+  JsonWriter w(0);
+  w.begin_object();
+  w.key("a").value(1);
+  w.key("b").begin_array().value(1.5).value(std::nan("")).value(true).null().end_array();
+  w.key("c").begin_object().end_object();
+  w.key("d").begin_array().end_array();
+  w.key("e").value(-std::numeric_limits<double>::infinity());
+  w.end_object();
+  EXPECT_EQ(w.str(), "{\"a\":1,\"b\":[1.5,null,true,null],\"c\":{},\"d\":[],\"e\":null}\n");
+}
+
+TEST(JsonWriter, EscapesStrings) {
+  EXPECT_EQ(quote("a\"b\\c\nd\te\x01"), "\"a\\\"b\\\\c\\nd\\te\\u0001\"");
+  EXPECT_EQ(quote("caf\xc3\xa9"), "\"caf\xc3\xa9\"");  // UTF-8 passes through
+}
+
+TEST(JsonWriter, IndentedRoundTrip) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("init_frame").value(12);
+  w.key("name").value("left \"cam\"\n");
+  w.key("rows").begin_array();
+  for (int i = 0; i < 3; ++i) w.begin_object().key("x").value(i * 0.25).end_object();
+  w.end_array();
+  w.end_object();
+  Value v;
+  ASSERT_TRUE(parse(w.str(), &v).ok()) << w.str();
+  ASSERT_TRUE(v.is_object());
+  EXPECT_EQ(v.find("init_frame")->number, 12);
+  EXPECT_EQ(v.find("name")->string, "left \"cam\"\n");
+  ASSERT_EQ(v.find("rows")->array.size(), 3u);
+  EXPECT_EQ(v.find("rows")->array[2].find("x")->number, 0.5);
+  EXPECT_EQ(v.find("missing"), nullptr);
+}
+
+TEST(JsonReader, ValuesAndEscapes) {
+  Value v;
+  ASSERT_TRUE(parse(R"( {"n": -1.5e2, "t": true, "f": false, "z": null,
+                        "s": "\u00e9\/\t", "a": [[], {}]} )", &v).ok());
+  EXPECT_EQ(v.find("n")->number, -150);
+  EXPECT_TRUE(v.find("t")->boolean);
+  EXPECT_EQ(v.find("f")->type, Value::Type::kBool);
+  EXPECT_TRUE(v.find("z")->is_null());
+  EXPECT_EQ(v.find("s")->string, "\xc3\xa9/\t");
+  EXPECT_EQ(v.find("a")->array.size(), 2u);
+}
+
+TEST(JsonReader, ErrorsNameTheOffset) {
+  Value v;
+  for (const char* bad : {"", "{", "{\"a\" 1}", "[1,]", "{\"a\":1} x", "\"abc", "01x", "-",
+                          "[1.]", "{\"a\":tru}", "nan"}) {
+    const Status s = parse(bad, &v);
+    EXPECT_FALSE(s.ok()) << bad;
+    EXPECT_NE(s.message().find("JSON error at byte"), std::string::npos) << s.message();
+  }
+  const Status s = parse("{\"a\": [1, 2,, 3]}", &v);
+  EXPECT_NE(s.message().find("byte 12"), std::string::npos) << s.message();
+}
+
+TEST(JsonReader, DeepNestingIsRejectedNotCrashing) {
+  const std::string deep(100000, '[');
+  Value v;
+  EXPECT_FALSE(parse(deep, &v).ok());
+}
+
+TEST(JsonReader, MissingFileNamesThePath) {
+  Value v;
+  const Status s = parse_file("/nonexistent/summary.json", &v);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message(), "/nonexistent/summary.json: cannot open");
+}
+
+}  // namespace
+}  // namespace gazeflow::json
