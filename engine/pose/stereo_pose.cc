@@ -1,0 +1,94 @@
+// Two-camera fusion of §5.3.3 (eq. 5.14, 5.18-5.19) and the optional joint stereo LM.
+#include "engine/pose/stereo_pose.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace gazeflow {
+
+bool StereoPoseOptions::Check(std::string* error) const {
+  if (!camera.Check(error) || !joint_lm.Check(error)) return false;
+  if (min_inliers < PnpEstimator::kMinNumSamples) {
+    if (error) *error = "StereoPoseOptions: min_inliers must be >= 7 (the RANSAC sample size)";
+    return false;
+  }
+  return true;
+}
+
+Pose fuse_poses(const Pose& right_from_model_r, int inliers_r, const Pose& right_from_model_l,
+                int inliers_l) {
+  // The printed eq. 5.18-5.19 multiplies R_r by In_l and R_l by In_r, which would trust the
+  // camera with fewer inliers more and contradicts the In_min rule next to it; we read it as a
+  // swapped index and weigh each camera by its own inliers.
+  const double total = static_cast<double>(inliers_r) + inliers_l;
+  const double wr = total > 0 ? inliers_r / total : 0.5;
+  const double wl = 1.0 - wr;
+  Pose fused;
+  fused.R = nearest_rotation(wr * right_from_model_r.R + wl * right_from_model_l.R);
+  fused.t = wr * right_from_model_r.t + wl * right_from_model_l.t;
+  return fused;
+}
+
+StereoPoseResult estimate_stereo_pose(const StereoRig& rig, const CameraObservations& right,
+                                      const CameraObservations& left,
+                                      const StereoPoseOptions& options, std::mt19937& rng,
+                                      const Pose* predicted_right_from_model) {
+  StereoPoseResult result;
+  Pose predicted_left;
+  if (predicted_right_from_model) predicted_left = to_left_camera(*predicted_right_from_model, rig);
+  // Right first, then left: one rng, a fixed order, so the result is reproducible.
+  result.right = estimate_camera_pose(right, options.camera, rng, predicted_right_from_model);
+  result.left = estimate_camera_pose(left, options.camera, rng,
+                                     predicted_right_from_model ? &predicted_left : nullptr);
+  result.used_right = result.right.success && result.right.num_inliers >= options.min_inliers;
+  result.used_left = result.left.success && result.left.num_inliers >= options.min_inliers;
+  if (!result.used_right && !result.used_left) return result;
+
+  const Pose left_in_right = to_right_camera(result.left.cam_from_model, rig);  // eq. 5.14
+  if (result.used_right && result.used_left) {
+    result.right_from_model = fuse_poses(result.right.cam_from_model, result.right.num_inliers,
+                                         left_in_right, result.left.num_inliers);
+  } else {
+    result.right_from_model = result.used_right ? result.right.cam_from_model : left_in_right;
+  }
+
+  std::vector<PoseView> views;
+  if (result.used_right) {
+    views.push_back({Pose{}, right.focal_px, &right.model_points, &right.normalized_points,
+                     &result.right.inlier_mask});
+  }
+  if (result.used_left) {
+    views.push_back({left_from_right(rig), left.focal_px, &left.model_points,
+                     &left.normalized_points, &result.left.inlier_mask});
+  }
+  if (options.fusion == StereoFusion::kJointLm) {
+    Pose joint = result.right_from_model;
+    if (refine_pose_lm(views, options.joint_lm, &joint)) result.right_from_model = joint;
+  }
+
+  // Quality of the fused pose over the inliers of the cameras used.
+  double sum = 0;
+  int points = 0;
+  if (result.used_right) {
+    sum += result.right.num_inliers *
+           mean_reprojection_px(right, result.right_from_model, result.right.inlier_mask);
+    result.num_inliers += result.right.num_inliers;
+    points += result.right.num_points;
+  }
+  if (result.used_left) {
+    sum += result.left.num_inliers * mean_reprojection_px(left,
+                                                          to_left_camera(result.right_from_model, rig),
+                                                          result.left.inlier_mask);
+    result.num_inliers += result.left.num_inliers;
+    points += result.left.num_points;
+  }
+  result.mean_reproj_px = sum / result.num_inliers;
+  result.confidence = std::clamp(static_cast<double>(result.num_inliers) / points *
+                                     (1.0 - result.mean_reproj_px /
+                                                options.camera.ransac.max_residual),
+                                 0.0, 1.0);
+  result.success = true;
+  return result;
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,37 @@
+// Where the facial features sit in the head frame (mm; x right as seen by the camera, i.e. the
+// subject's left; y down; the face looks towards -z) and the eyelid aperture shape, shared by
+// the geometry (head_model), the photo alignment (face_photo) and the shading.
+#pragma once
+#include <cmath>
+
+namespace gazeflow::face {
+
+constexpr double kEyeX = 32;          // half the interpupillary distance
+constexpr double kEyeY = -10;         // eye level
+constexpr double kEyeballRadius = 12;
+constexpr double kIrisRadius = 6.0;   // on the eyeball surface
+constexpr double kPupilRadius = 2.4;  // dilated: low light (§1.5)
+constexpr double kApertureHalfWidth = 14;
+constexpr double kUpperLid = 5.5;     // upper lid height above the eye centre when open
+constexpr double kLowerLid = 4.0;     // lower lid depth below the eye centre
+constexpr double kBrowY = -27;
+constexpr double kNoseTipY = 23;
+constexpr double kMouthY = 50;
+constexpr double kChinY = 96;
+
+// Lid curves at eye-local dx (head-frame mm from the eye centre), y down: the aperture is
+// upper_lid(dx, open) < dy < lower_lid(dx). The upper lid comes down to meet the lower one.
+inline double lower_lid(double dx) {
+  const double t = dx / kApertureHalfWidth;
+  return t * t >= 1 ? 0.0 : kLowerLid * std::pow(1 - t * t, 0.8);
+}
+inline double upper_lid_open(double dx) {
+  const double t = dx / kApertureHalfWidth;
+  return t * t >= 1 ? 0.0 : -kUpperLid * std::pow(1 - t * t, 0.7);
+}
+inline double upper_lid(double dx, double open) {
+  const double lo = lower_lid(dx);
+  return lo - (lo - upper_lid_open(dx)) * open;
+}
+
+}  // namespace gazeflow::face

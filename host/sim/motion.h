@@ -1,0 +1,50 @@
+// Smooth motion primitives for the scenarios: minimum-jerk moves between held values,
+// sums of sinusoids for sway, eye blinks.
+#pragma once
+#include <vector>
+
+namespace gazeflow {
+
+// Minimum-jerk profile 10u^3 - 15u^4 + 6u^5 on [0, 1]; peak speed 1.875 x mean speed.
+double min_jerk(double u);
+
+// A value held between minimum-jerk moves. Moves are added in time order and must not
+// overlap (a move starting before the previous one ends starts at the previous end).
+class Track {
+ public:
+  explicit Track(double initial = 0) : initial_(initial) {}
+  void move(double t0, double duration, double value);
+  // Moves with a duration giving the peak speed `peak_speed` (units per second).
+  void move_at_speed(double t0, double peak_speed, double value);
+  double at(double t) const;
+  double end_value() const { return segs_.empty() ? initial_ : segs_.back().v1; }
+  double end_time() const { return segs_.empty() ? 0 : segs_.back().t1; }
+
+ private:
+  struct Seg {
+    double t0, t1, v0, v1;
+  };
+  double initial_;
+  std::vector<Seg> segs_;
+};
+
+// Sum of sinusoids a * sin(2 pi f t + phase).
+class Wobble {
+ public:
+  void add(double amplitude, double freq_hz, double phase) { terms_.push_back({amplitude, freq_hz, phase}); }
+  double at(double t) const;
+
+ private:
+  struct Term {
+    double a, f, p;
+  };
+  std::vector<Term> terms_;
+};
+
+struct Blink {
+  double t0 = 0, duration = 0.25, depth = 1;  // depth 1 = the lids meet
+};
+// Lid closure in [0, 1] at t: a fast closing (35 %) then a slower opening.
+double blink_closure(const std::vector<Blink>& blinks, double t);
+
+}  // namespace gazeflow

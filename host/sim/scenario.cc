@@ -1,0 +1,283 @@
+// Scenario time lines.
+#include "host/sim/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "host/io/zones_yaml.h"
+
+namespace gazeflow {
+namespace {
+
+constexpr double kFrontal = 1.2;  // seconds of frontal face at the start
+constexpr double kDeg = M_PI / 180.0;
+
+double uniform(std::mt19937* rng, double a, double b) {
+  return std::uniform_real_distribution<double>(a, b)(*rng);
+}
+
+}  // namespace
+
+Status Scenario::Create(const SimOptions& o, const std::vector<Zone>& zones,
+                        const cv::Vec3d& gaze_origin, std::unique_ptr<Scenario>* out) {
+  if (Status s = o.Check(); !s) return s;
+  std::unique_ptr<Scenario> sc(new Scenario());
+  sc->head0_ = cv::Vec3d(0, 0, o.head_distance_mm);
+  sc->gaze_origin_ = gaze_origin;
+  sc->tx_ = Track(sc->head0_[0]);
+  sc->ty_ = Track(sc->head0_[1]);
+  sc->tz_ = Track(sc->head0_[2]);
+  std::mt19937 rng(o.seed);
+  const std::string& n = o.scenario;
+  if (n == "yaw_sweep" || n == "pitch_roll") {
+    sc->build_sweeps(n, o.seconds > 0 ? o.seconds : 12, &rng);
+  } else if (n == "fast") {
+    sc->build_fast(o.seconds > 0 ? o.seconds : 10, &rng);
+  } else if (n == "driving" || n == "night") {
+    sc->build_driving(o.seconds > 0 ? o.seconds : 30, n == "night", zones, &rng);
+  } else {
+    return Status::Error("unknown scenario '" + n + "'");
+  }
+  if (!o.illumination_changes) {
+    sc->ir_ = Track(1.0);
+    sc->sun_ = Track(n == "night" ? 0.0 : 0.2);
+  }
+  if (!o.occluders) sc->hands_.clear();
+  *out = std::move(sc);
+  return Status::Ok();
+}
+
+void Scenario::add_sway(double scale, std::mt19937* rng) {
+  // Slow postural sway plus a little cabin vibration; zero at t = 0 would need phases of 0,
+  // so the sway fades in after the frontal second instead (see at()).
+  const double amp[6] = {6, 4, 9, 1.5, 1.2, 1.2};
+  for (int k = 0; k < 6; ++k) {
+    sway_[k].add(scale * amp[k], uniform(rng, 0.05, 0.15), uniform(rng, 0, 2 * M_PI));
+    sway_[k].add(scale * amp[k] * 0.4, uniform(rng, 0.2, 0.5), uniform(rng, 0, 2 * M_PI));
+    sway_[k].add(scale * amp[k] * 0.04, uniform(rng, 3.5, 5.5), uniform(rng, 0, 2 * M_PI));
+  }
+}
+
+void Scenario::add_blinks(double rate_hz, double t_end, double long_fraction,
+                          std::mt19937* rng) {
+  std::exponential_distribution<double> gap(rate_hz);
+  for (double t = kFrontal + gap(*rng); t < t_end - 0.5; t += 0.4 + gap(*rng)) {
+    Blink b;
+    b.t0 = t;
+    b.duration = uniform(rng, 0.0, 1.0) < long_fraction ? uniform(rng, 0.4, 0.7)
+                                                         : uniform(rng, 0.18, 0.3);
+    blinks_.push_back(b);
+  }
+}
+
+void Scenario::add_hand_pass(double t0, double duration, std::mt19937* rng) {
+  // The driver's right hand (at -x) comes up in front of the face, crosses it and leaves.
+  HandPass h;
+  h.t0 = t0;
+  h.duration = duration;
+  const cv::Vec3d c = head0_;
+  h.from = c + cv::Vec3d(-260, 330, -150);
+  h.via = c + cv::Vec3d(uniform(rng, -40, 30), uniform(rng, -10, 40), -175);
+  h.to = c + cv::Vec3d(uniform(rng, 150, 240), 320, -140);
+  h.roll0 = uniform(rng, -40, -20);
+  h.roll1 = uniform(rng, 15, 35);
+  hands_.push_back(h);
+}
+
+void Scenario::build_sweeps(const std::string& name, double seconds, std::mt19937* rng) {
+  duration_ = seconds;
+  const double k = (seconds - kFrontal) / (12.0 - kFrontal);  // time scale of the schedule
+  auto at = [&](double t) { return kFrontal + (t - kFrontal) * k; };
+  if (name == "yaw_sweep") {
+    yaw_.move(at(1.2), 3.0 * k, 90);
+    yaw_.move(at(4.6), 5.0 * k, -90);
+    yaw_.move(at(10.0), 1.8 * k, 0);
+  } else {
+    pitch_.move(at(1.2), 1.6 * k, 30);
+    pitch_.move(at(3.0), 2.4 * k, -30);
+    pitch_.move(at(5.6), 1.2 * k, 0);
+    roll_.move(at(6.9), 1.4 * k, 30);
+    roll_.move(at(8.5), 2.2 * k, -30);
+    roll_.move(at(10.9), 1.0 * k, 0);
+  }
+  // A few small saccades of the eyes in the head, back to the centre.
+  for (double t = kFrontal + uniform(rng, 0.8, 1.6); t < seconds - 1.0; t += uniform(rng, 1.0, 2.0)) {
+    eye_yaw_.move(t, 0.05, uniform(rng, -10, 10));
+    eye_pitch_.move(t, 0.05, uniform(rng, -6, 6));
+  }
+  eye_yaw_.move(seconds - 0.8, 0.05, 0);
+  eye_pitch_.move(seconds - 0.8, 0.05, 0);
+  add_sway(0.3, rng);
+  add_blinks(0.25, seconds, 0.0, rng);
+  sun_ = Track(0.2);
+}
+
+void Scenario::build_fast(double seconds, std::mt19937* rng) {
+  duration_ = seconds;
+  // Peak speeds of 200 deg/s (yaw) and 150 deg/s (pitch), repeated until the end.
+  struct Step {
+    int axis;  // 0 yaw, 1 pitch
+    double value, hold;
+  };
+  const Step pattern[] = {{0, 60, 0.3}, {0, -60, 0.3}, {0, 0, 0.4}, {1, 25, 0.2}, {1, -20, 0.2},
+                          {1, 0, 0.4},  {0, -70, 0.3}, {0, 45, 0.3}, {0, 0, 0.6}};
+  double t = kFrontal;
+  for (int i = 0;; ++i) {
+    const Step& s = pattern[i % 9];
+    Track& tr = s.axis == 0 ? yaw_ : pitch_;
+    const double speed = (s.axis == 0 ? 200 : 150) * uniform(rng, 0.9, 1.0);
+    const double dur = 1.875 * std::abs(s.value - tr.end_value()) / speed;
+    if (t + dur > seconds - 0.3) break;
+    tr.move_at_speed(t, speed, s.value);
+    t += dur + s.hold;
+  }
+  yaw_.move(std::max(t, yaw_.end_time()), 0.6, 0);
+  pitch_.move(std::max(t, pitch_.end_time()), 0.4, 0);
+  add_sway(0.3, rng);
+  add_blinks(0.2, seconds, 0.0, rng);
+  sun_ = Track(0.2);
+}
+
+void Scenario::build_driving(double seconds, bool night, const std::vector<Zone>& zones,
+                             std::mt19937* rng) {
+  duration_ = seconds;
+  gaze_driven_ = true;
+  if (night) {
+    brightness_ = 40;
+    exposure_ms_ = 16;  // low light: longer exposure, more motion blur (§7.4.1)
+    // Oncoming headlights shine in through the windscreen, from ahead of the driver.
+    const double a = kCabinCameraTiltDeg * kDeg;
+    sun_dir_ = cv::Vec3d(0.1, -std::sin(a) - 0.1, -std::cos(a));
+    sun_dir_ /= cv::norm(sun_dir_);
+  }
+  struct Target {
+    const char* zone;
+    double weight, dwell_lo, dwell_hi;
+  };
+  const Target targets[] = {{"road_center", 40, 1.5, 4.0}, {"mirror_left", 12, 0.6, 1.3},
+                            {"mirror_right", 10, 0.6, 1.3}, {"dashboard", 10, 0.5, 1.2},
+                            {"gps", 8, 0.8, 1.8},          {"phone", 7, 1.2, 3.0},
+                            {"road_left", 5, 0.6, 1.5},    {"road_right", 5, 0.6, 1.5},
+                            {"tachograph", 3, 0.6, 1.2}};
+  std::vector<double> w;
+  for (const auto& t : targets) w.push_back(t.weight);
+  std::discrete_distribution<int> pick(w.begin(), w.end());
+  auto find = [&](const char* name) -> const Zone* {
+    for (const auto& z : zones)
+      if (z.name == name) return &z;
+    return nullptr;
+  };
+  const cv::Vec3d origin = head0_ + gaze_origin_;
+  double t = kFrontal;
+  int current = -1;
+  while (t < seconds - 0.8) {
+    int next = current == -1 || (current != 0 && uniform(rng, 0, 1) < 0.85) ? 0 : pick(*rng);
+    if (next == current) next = 0;
+    if (next == current) next = 1 + static_cast<int>(uniform(rng, 0, 8));
+    const Target& tg = targets[next];
+    const Zone* z = find(tg.zone);
+    if (!z) break;
+    // Aim somewhere inside the zone, not always at its centre.
+    cv::Vec3d dir = z->center - origin;
+    dir /= cv::norm(dir);
+    double gy, gp;
+    eye_angles_from_direction(dir, &gy, &gp);
+    const double spread = 0.35 * z->radius_deg;
+    gy += uniform(rng, -spread, spread);
+    gp += uniform(rng, -spread, spread);
+    // Head-eye coordination: the head takes most of a large shift, little of a small one.
+    const double hy = gy * (std::abs(gy) > 35 ? 0.85 : 0.55);
+    const double hp = gp * (gp > 20 ? 0.6 : 0.45);
+    const double dg = std::hypot(gy - gaze_yaw_.end_value(), gp - gaze_pitch_.end_value());
+    const double saccade = 0.025 + 0.0022 * dg;  // main sequence
+    gaze_yaw_.move(t, saccade, gy);
+    gaze_pitch_.move(t, saccade, gp);
+    const double dh = std::hypot(hy - yaw_.end_value(), hp - pitch_.end_value());
+    const double head_dur = 0.35 + dh / 120.0;
+    yaw_.move(t + 0.05, head_dur, hy);
+    pitch_.move(t + 0.05, head_dur, hp);
+    roll_.move(t + 0.05, head_dur, -0.08 * hy + uniform(rng, -3, 3));
+    // Lean towards the far mirror, a little forward when looking down.
+    const bool far_mirror = std::string(tg.zone) == "mirror_right";
+    tx_.move(t + 0.05, head_dur, head0_[0] + (far_mirror ? -35 : uniform(rng, -10, 10)));
+    tz_.move(t + 0.05, head_dur, head0_[2] + (far_mirror ? -40 : gp > 20 ? -20 : uniform(rng, -15, 15)));
+    if (dg > 25 && uniform(rng, 0, 1) < 0.4) blinks_.push_back({t + 0.02, 0.22, 1.0});
+    t += std::max(saccade, head_dur + 0.05) + uniform(rng, tg.dwell_lo, tg.dwell_hi);
+    current = next;
+  }
+  // Back to the road at the end.
+  for (Track* tr : {&gaze_yaw_, &gaze_pitch_, &yaw_, &pitch_, &roll_})
+    tr->move(std::max(t, tr->end_time()), 0.4, 0);
+  add_sway(1.0, rng);
+  add_blinks(night ? 0.3 : 0.22, seconds, night ? 0.3 : 0.0, rng);
+
+  // Illumination: daylight with shadows of bridges and sun patches; at night headlights.
+  sun_ = Track(night ? 0.0 : 0.22);
+  ir_ = Track(1.0);
+  const int events = night ? 5 : 3;
+  for (int e = 0; e < events; ++e) {
+    const double t0 = kFrontal + (seconds - kFrontal) * (e + uniform(rng, 0.2, 0.8)) / events;
+    if (t0 + 1.5 > seconds) break;
+    if (night) {
+      sun_.move(t0, 0.4, uniform(rng, 0.3, 0.6));
+      sun_.move(t0 + 0.6, 0.5, 0.0);
+    } else {
+      const double v = e % 2 ? 0.02 : 0.5;
+      sun_.move(t0, 0.3, v);
+      sun_.move(t0 + 1.0, 0.4, 0.22);
+    }
+    ir_.move(t0, 0.5, uniform(rng, 0.92, 1.06));
+  }
+  // Hands over the face.
+  const int passes = night ? 3 : 1;
+  for (int p = 0; p < passes; ++p) {
+    const double t0 = kFrontal + (seconds - kFrontal) * (p + uniform(rng, 0.35, 0.6)) / passes;
+    if (t0 + 2.0 < seconds) add_hand_pass(t0, uniform(rng, 1.4, 2.0), rng);
+  }
+  if (night) {
+    // Drowsy spells with half-closed eyes.
+    for (int d = 0; d < 2; ++d) {
+      const double t0 = kFrontal + (seconds - kFrontal) * (0.2 + 0.45 * d + uniform(rng, 0, 0.1));
+      if (t0 + 4 > seconds) break;
+      open_.move(t0, 0.8, uniform(rng, 0.4, 0.6));
+      open_.move(t0 + uniform(rng, 2.0, 3.0), 0.6, 1.0);
+    }
+  }
+}
+
+SceneState Scenario::at(double t) const {
+  SceneState s;
+  const double fade = std::clamp((t - kFrontal) / 1.0, 0.0, 1.0);  // sway after the start
+  s.head.yaw_deg = yaw_.at(t) + fade * sway_[3].at(t);
+  s.head.pitch_deg = pitch_.at(t) + fade * sway_[4].at(t);
+  s.head.roll_deg = roll_.at(t) + fade * sway_[5].at(t);
+  s.head_t = cv::Vec3d(tx_.at(t) + fade * sway_[0].at(t), ty_.at(t) + fade * sway_[1].at(t),
+                       tz_.at(t) + fade * sway_[2].at(t));
+  if (gaze_driven_) {
+    // The gaze holds its target while the head moves (vestibulo-ocular reflex): the eye-in-
+    // head rotation is what is left between gaze and head, within the oculomotor range.
+    const cv::Vec3d g = eye_direction_in_head(gaze_yaw_.at(t), gaze_pitch_.at(t));
+    const cv::Vec3d in_head = rotation_from_ypr(s.head).t() * g;
+    eye_angles_from_direction(in_head, &s.eye_yaw_deg, &s.eye_pitch_deg);
+    s.eye_yaw_deg = std::clamp(s.eye_yaw_deg, -40.0, 40.0);
+    s.eye_pitch_deg = std::clamp(s.eye_pitch_deg, -30.0, 30.0);
+  } else {
+    s.eye_yaw_deg = eye_yaw_.at(t);
+    s.eye_pitch_deg = eye_pitch_.at(t);
+  }
+  s.eye_open = std::clamp(open_.at(t) * (1 - blink_closure(blinks_, t)), 0.0, 1.0);
+  for (const auto& h : hands_) {
+    if (t < h.t0 || t > h.t0 + h.duration) continue;
+    const double u = min_jerk((t - h.t0) / h.duration);
+    // Quadratic Bezier through `via` at u = 0.5.
+    const cv::Vec3d ctrl = 2 * h.via - 0.5 * (h.from + h.to);
+    s.hand = true;
+    s.hand_t = (1 - u) * (1 - u) * h.from + 2 * u * (1 - u) * ctrl + u * u * h.to;
+    s.hand_R = rotation_from_ypr({10 * std::sin(u * M_PI), 0, h.roll0 + (h.roll1 - h.roll0) * u});
+  }
+  s.ir_gain = ir_.at(t);
+  s.sun_gain = sun_.at(t);
+  return s;
+}
+
+}  // namespace gazeflow
