@@ -1,0 +1,222 @@
+// Per-session tracking loop (thesis Fig. 5.1): predict, search the visible model features in
+// both cameras with the best texture of their cluster (eq. 5.7), RANSAC pose (§5.3), loss
+// handling and re-acquisition (§1.5).
+#include "engine/pipeline/face_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/calib3d.hpp>
+
+#include "engine/geometry/projection.h"
+#include "engine/pipeline/face_detector.h"
+#include "engine/pipeline/model_initialiser.h"
+#include "engine/pose/camera_points.h"
+
+namespace gazeflow {
+
+bool TrackerOptions::Check(std::string* error) const {
+  if (track_sizes.empty() || stereo_sizes.empty()) {
+    *error = "patch sizes must not be empty";
+    return false;
+  }
+  if (search_radius_px < 1 || grid_cells < 1 || corners_per_cell < 1 || min_inliers < 4) {
+    *error = "search radius, grid and inlier minimum must be positive";
+    return false;
+  }
+  if (Status s = model.Check(); !s.ok()) {
+    *error = s.message();
+    return false;
+  }
+  return pose.Check(error);
+}
+
+Status FaceTracker::Create(const StereoRig& rig, const TrackerOptions& options,
+                           std::unique_ptr<FaceTracker>* out) {
+  std::string error;
+  if (!options.Check(&error)) return Status::Error("tracker options: " + error);
+  std::unique_ptr<FaceTracker> t(new FaceTracker(rig, options));
+  if (Status s = FaceDetector::Create(options.face_cascade, options.detect_downscale, &t->detector_);
+      !s.ok())
+    return s;
+  *out = std::move(t);
+  return Status::Ok();
+}
+
+FaceTracker::FaceTracker(const StereoRig& rig, const TrackerOptions& options)
+    : rig_(rig), options_(options), rng_(options.seed) {}
+
+FaceTracker::~FaceTracker() = default;
+
+bool FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel) {
+  FaceModel m;
+  stats_.last_init = initialise_model(rig_, options_, *detector_, frame, kernel, rng_, &m);
+  if (stats_.last_init != InitOutcome::kOk) return false;
+  for (Feature& f : m.features)
+    for (Texture& t : f.cluster)
+      if (!kernel.add_texture({t.patch, options_.track_sizes}, &t.kernel_texture_id).ok())
+        t.kernel_texture_id = -1;
+  model_ = std::move(m);
+  has_model_ = true;
+  history_.assign(1, {frame.index, model_.initial_pose()});
+  if (stats_.init_frame < 0) stats_.init_frame = frame.index;
+  ++stats_.models_built;
+  state_ = TrackerState::kTracking;
+  lost_frames_ = 0;
+  return true;
+}
+
+void FaceTracker::drop_model(NccKernel& kernel) {
+  release(kernel);
+  model_ = FaceModel{};
+  has_model_ = false;
+  history_.clear();
+  state_ = TrackerState::kSearching;
+}
+
+void FaceTracker::release(NccKernel& kernel) {
+  for (Feature& f : model_.features)
+    for (Texture& t : f.cluster)
+      if (t.kernel_texture_id >= 0) {
+        kernel.remove_texture(t.kernel_texture_id);
+        t.kernel_texture_id = -1;
+      }
+}
+
+// Constant-velocity prediction from the last two poses (rotation through axis-angle).
+Pose FaceTracker::predict(int frame) const {
+  const auto& [f2, p2] = history_.back();
+  if (history_.size() < 2) return p2;
+  const auto& [f1, p1] = history_[history_.size() - 2];
+  const double k = std::min(3.0, double(frame - f2) / std::max(1, f2 - f1));
+  cv::Vec3d w;
+  cv::Rodrigues(p2.R * p1.R.t(), w);
+  cv::Matx33d dR;
+  cv::Rodrigues(w * k, dR);
+  return {dR * p2.R, p2.t + k * (p2.t - p1.t)};
+}
+
+void FaceTracker::add_jobs(const Pose& pose, int radius, TrackRequest* req) const {
+  const YawPitchRoll ypr = ypr_from_rotation(pose.R);
+  for (const Feature& f : model_.features) {
+    if (!f.visible(ypr)) continue;  // §4.2.1 self-occlusion
+    const cv::Vec3d X = pose.apply(f.position);
+    for (Camera cam : {Camera::kRight, Camera::kLeft}) {
+      cv::Point2d px;
+      if (!project(rig_, cam, X, &px)) continue;
+      const cv::Rect window(cvRound(px.x) - radius, cvRound(px.y) - radius, 2 * radius + 1,
+                            2 * radius + 1);
+      if ((window & cv::Rect(0, 0, rig_.image_width, rig_.image_height)).area() == 0) continue;
+      for (size_t k = 0; k < f.cluster.size(); ++k) {
+        if (f.cluster[k].kernel_texture_id < 0) continue;
+        req->jobs.push_back({static_cast<int>(cam), f.cluster[k].kernel_texture_id, window});
+        req->slots.push_back({f.id, cam, static_cast<int>(k)});
+      }
+    }
+  }
+}
+
+void FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* req) {
+  *req = TrackRequest{};
+  if (has_model_ && state_ == TrackerState::kLost && lost_frames_ > options_.reacquire_frames)
+    drop_model(kernel);  // re-acquisition failed: a new model (new rotation reference)
+  if (!has_model_) {
+    FrameResult r;
+    r.frame = frame.index;
+    r.time_s = frame.time_s;
+    if (try_initialise(frame, kernel)) {
+      const Pose p = model_.initial_pose();
+      r.success = true;
+      r.confidence = 1;
+      r.translation_mm = p.t;
+      r.n_features = r.n_inliers = static_cast<int>(model_.features.size());
+      r.state = TrackerState::kTracking;
+      r.model_created = true;
+    } else {
+      r.state = TrackerState::kSearching;
+    }
+    req->ready = r;
+    req->has_ready = true;
+    return;
+  }
+  // While lost, search around the last good pose with wider windows.
+  req->reacquire = state_ == TrackerState::kLost;
+  req->predicted = req->reacquire ? history_.back().second : predict(frame.index);
+  add_jobs(req->predicted, options_.search_radius_px * (req->reacquire ? 3 : 1), req);
+}
+
+FrameResult FaceTracker::finish(const StereoFrame& frame, const TrackRequest& req,
+                                std::span<const NccResult> results) {
+  ++stats_.frames;
+  if (req.has_ready) {
+    stats_.frames_with_pose += req.ready.success;
+    return req.ready;
+  }
+  FrameResult out;
+  out.frame = frame.index;
+  out.time_s = frame.time_s;
+
+  // eq. 5.7: per feature and camera, the cluster texture that correlates best; accepted
+  // when every size clears h_tc (eq. 4.9 with the tracking threshold, §5.1).
+  struct Best {
+    float score = -1e9f;
+    const NccResult* result = nullptr;
+  };
+  std::vector<Best> best(2 * (model_.features.empty() ? 0 : model_.features.back().id + 1));
+  for (size_t i = 0; i < req.slots.size() && i < results.size(); ++i) {
+    const NccResult& r = results[i];
+    if (!r.valid) continue;
+    Best& b = best[2 * req.slots[i].feature_id + static_cast<int>(req.slots[i].camera)];
+    if (r.score > b.score) b = {r.score, &r};
+  }
+  CameraObservations obs[2];
+  for (int c = 0; c < 2; ++c) obs[c].focal_px = focal_px(intrinsics(rig_, static_cast<Camera>(c)));
+  std::vector<cv::Point2d> pixels[2];
+  std::vector<char> tracked(model_.features.empty() ? 0 : model_.features.back().id + 1, 0);
+  for (const Feature& f : model_.features) {
+    for (int c = 0; c < 2; ++c) {
+      const Best& b = best[2 * f.id + c];
+      if (!b.result) continue;
+      bool ok = true;
+      for (int k = 0; k < b.result->n_sizes; ++k)
+        ok &= b.result->size_scores[k] > options_.track_threshold;
+      if (!ok) continue;
+      obs[c].model_points.emplace_back(f.position[0], f.position[1], f.position[2]);
+      pixels[c].emplace_back(b.result->subpixel.x, b.result->subpixel.y);
+      tracked[f.id] = 1;
+    }
+  }
+  for (int c = 0; c < 2; ++c)
+    obs[c].normalized_points = normalize_points(pixels[c], intrinsics(rig_, static_cast<Camera>(c)));
+  out.n_features = static_cast<int>(std::count(tracked.begin(), tracked.end(), 1));
+
+  const StereoPoseResult pose =
+      estimate_stereo_pose(rig_, obs[0], obs[1], options_.pose, rng_, &req.predicted);
+  const bool plausible =
+      pose.success && rotation_angle_deg(pose.right_from_model.R, req.predicted.R) <=
+                          options_.max_rotation_jump_deg;
+  if (plausible && pose.num_inliers >= options_.min_inliers) {
+    out.success = true;
+    out.rotation = ypr_from_rotation(pose.right_from_model.R);
+    out.translation_mm = pose.right_from_model.t;
+    out.n_inliers = pose.num_inliers;
+    out.reproj_px = pose.mean_reproj_px;
+    out.confidence = pose.confidence;
+    out.state = TrackerState::kTracking;
+    if (state_ == TrackerState::kLost) ++stats_.reacquired;
+    state_ = TrackerState::kTracking;
+    lost_frames_ = 0;
+    history_.emplace_back(frame.index, pose.right_from_model);
+    if (history_.size() > 2) history_.erase(history_.begin());
+    ++stats_.frames_with_pose;
+  } else {
+    if (state_ == TrackerState::kTracking) ++stats_.losses;
+    state_ = TrackerState::kLost;
+    ++lost_frames_;
+    out.n_inliers = pose.num_inliers;
+    out.state = TrackerState::kLost;
+  }
+  return out;
+}
+
+}  // namespace gazeflow

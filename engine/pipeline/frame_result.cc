@@ -1,0 +1,15 @@
+// Names of the tracker states for progress lines and logs.
+#include "engine/pipeline/frame_result.h"
+
+namespace gazeflow {
+
+const char* tracker_state_name(TrackerState s) {
+  switch (s) {
+    case TrackerState::kSearching: return "searching";
+    case TrackerState::kTracking: return "tracking";
+    case TrackerState::kLost: return "lost";
+  }
+  return "?";
+}
+
+}  // namespace gazeflow

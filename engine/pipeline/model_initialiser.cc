@@ -1,0 +1,105 @@
+// §4.1: face boxes, grid Harris corners, stereo matching; §4.2: triangulation + model.
+#include "engine/pipeline/model_initialiser.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/geometry/epipolar.h"
+#include "engine/geometry/triangulation.h"
+#include "engine/match/stereo_matcher.h"
+#include "engine/model/model_builder.h"
+#include "engine/pipeline/face_tracker.h"
+
+namespace gazeflow {
+namespace {
+
+// Harris corners on a regular grid over the face so features cover it evenly (§4.1.1).
+std::vector<cv::Point2f> grid_corners(const cv::Mat& img, const cv::Rect& box, int cells,
+                                      int per_cell) {
+  std::vector<cv::Point2f> out;
+  for (int gy = 0; gy < cells; ++gy) {
+    for (int gx = 0; gx < cells; ++gx) {
+      const cv::Rect cell(box.x + box.width * gx / cells, box.y + box.height * gy / cells,
+                          box.width / cells, box.height / cells);
+      if (cell.width < 8 || cell.height < 8) continue;
+      std::vector<cv::Point2f> pts;
+      cv::goodFeaturesToTrack(img(cell), pts, per_cell, 0.01, 5, cv::noArray(), 3, true, 0.04);
+      for (const auto& p : pts) out.emplace_back(p.x + cell.x, p.y + cell.y);
+    }
+  }
+  return out;
+}
+
+cv::Mat patch_at(const cv::Mat& img, const cv::Point2d& p, int side) {
+  const int h = side / 2;
+  const cv::Rect r(cvRound(p.x) - h, cvRound(p.y) - h, side, side);
+  if ((r & cv::Rect(0, 0, img.cols, img.rows)) != r) return {};
+  return img(r).clone();
+}
+
+}  // namespace
+
+const char* init_outcome_name(InitOutcome o) {
+  switch (o) {
+    case InitOutcome::kOk: return "ok";
+    case InitOutcome::kNoFace: return "no frontal face in both cameras";
+    case InitOutcome::kFewCorners: return "too few corners on the face";
+    case InitOutcome::kFewMatches: return "too few stereo matches";
+    case InitOutcome::kModelRejected: return "model rejected (cylinder fit or too few features)";
+  }
+  return "?";
+}
+
+InitOutcome initialise_model(const StereoRig& rig, const TrackerOptions& o, FaceDetector& detector,
+                             const StereoFrame& frame, NccKernel& kernel, std::mt19937& rng,
+                             FaceModel* model) {
+  auto boxes = detector.detect_stereo(frame.right, frame.left, o.face_widen_px);
+  if (!boxes) return InitOutcome::kNoFace;
+  const std::vector<cv::Point2f> corners =
+      grid_corners(frame.right, boxes->right, o.grid_cells, o.corners_per_cell);
+  if (static_cast<int>(corners.size()) < o.min_corners_per_cell * o.grid_cells * o.grid_cells)
+    return InitOutcome::kFewCorners;
+
+  // The match must fall in the left face box: the band is cut to it (§4.1.2).
+  const cv::Rect left_box = boxes->left;
+  EpipolarBandOptions band;
+  WindowFn forward = [&](const cv::Point2f& p) {
+    std::vector<cv::Rect> out;
+    for (const cv::Rect& w : epipolar_search_windows(rig, Camera::kRight, p, band))
+      if (cv::Rect c = w & left_box; c.area() > 0) out.push_back(c);
+    return out;
+  };
+  WindowFn backward = [&](const cv::Point2f& p) {
+    return epipolar_search_windows(rig, Camera::kLeft, p, band);
+  };
+  StereoMatchOptions mo;
+  mo.sizes = o.stereo_sizes;
+  mo.min_size_score = o.stereo_threshold;
+  std::vector<StereoMatch> matches;
+  if (!match_stereo(kernel, frame.right, frame.left, corners, forward, backward, mo, &matches).ok())
+    return InitOutcome::kFewMatches;
+
+  const int side = o.track_sizes.back();
+  std::vector<ModelCandidate> candidates;
+  for (const StereoMatch& m : matches) {
+    if (!m.accepted()) continue;
+    const TriangulatedPoint X = triangulate(rig, m.src, m.dst);
+    if (!X.valid) continue;
+    ModelCandidate c;
+    c.X_right = X.X;
+    c.right_px = m.src;
+    c.left_px = m.dst;
+    c.right_patch = patch_at(frame.right, m.src, side);
+    c.left_patch = patch_at(frame.left, m.dst, side);
+    c.reprojection_px = X.max_error_px();
+    if (c.right_patch.empty() || c.left_patch.empty()) continue;
+    candidates.push_back(std::move(c));
+  }
+  if (static_cast<int>(candidates.size()) < o.model.min_features) return InitOutcome::kFewMatches;
+  FaceModel built;
+  if (!build_face_model(rig, candidates, frame.index, o.model, rng, &built).ok())
+    return InitOutcome::kModelRejected;
+  *model = std::move(built);
+  return InitOutcome::kOk;
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,117 @@
+// Session directory reader (PNG folders or videos).
+#include "host/io/session_reader.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "host/io/rig_yaml.h"
+
+namespace gazeflow {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> list_images(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".bmp" ||
+        ext == ".tif" || ext == ".tiff")
+      files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// left.<ext> / right.<ext>: the first regular file with that stem.
+std::string find_video(const fs::path& dir, const std::string& stem) {
+  std::vector<std::string> found;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().stem() == stem) found.push_back(e.path().string());
+  std::sort(found.begin(), found.end());
+  return found.empty() ? "" : found.front();
+}
+
+void to_grey(const cv::Mat& in, cv::Mat* out) {
+  if (in.channels() == 3) cv::cvtColor(in, *out, cv::COLOR_BGR2GRAY);
+  else if (in.channels() == 4) cv::cvtColor(in, *out, cv::COLOR_BGRA2GRAY);
+  else *out = in;
+  if (out->depth() != CV_8U) out->convertTo(*out, CV_8U, out->depth() == CV_16U ? 1.0 / 256 : 1.0);
+}
+
+}  // namespace
+
+Status SessionReader::open(const std::string& session_dir) {
+  dir_ = session_dir;
+  const fs::path dir(session_dir);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Status::Error(session_dir + ": not a session directory");
+  if (Status s = load_rig((dir / "rig.yml").string(), &rig_); !s.ok()) return s;
+
+  const fs::path rdir = dir / "right", ldir = dir / "left";
+  if (fs::is_directory(rdir, ec) && fs::is_directory(ldir, ec)) {
+    video_ = false;
+    right_files_ = list_images(rdir);
+    left_files_ = list_images(ldir);
+    if (right_files_.empty()) return Status::Error(rdir.string() + ": no image frames");
+    if (right_files_.size() != left_files_.size())
+      return Status::Error(session_dir + ": right/ has " + std::to_string(right_files_.size()) +
+                           " frames but left/ has " + std::to_string(left_files_.size()));
+    frames_ = static_cast<int>(right_files_.size());
+    cv::Mat first;
+    if (Status s = read_image(right_files_.front(), &first); !s.ok()) return s;
+    return Status::Ok();
+  }
+  const std::string rv = find_video(dir, "right"), lv = find_video(dir, "left");
+  if (rv.empty() || lv.empty())
+    return Status::Error(session_dir + ": needs right/ and left/ frame folders or right.<ext> and left.<ext> videos");
+  video_ = true;
+  if (!right_cap_.open(rv)) return Status::Error(rv + ": cannot open video");
+  if (!left_cap_.open(lv)) return Status::Error(lv + ": cannot open video");
+  const int nr = static_cast<int>(right_cap_.get(cv::CAP_PROP_FRAME_COUNT));
+  const int nl = static_cast<int>(left_cap_.get(cv::CAP_PROP_FRAME_COUNT));
+  frames_ = nr > 0 && nl > 0 ? std::min(nr, nl) : -1;
+  return Status::Ok();
+}
+
+Status SessionReader::read_image(const std::string& path, cv::Mat* grey) const {
+  cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (img.empty()) return Status::Error(path + ": unreadable image");
+  to_grey(img, grey);
+  if (grey->cols != rig_.image_width || grey->rows != rig_.image_height)
+    return Status::Error(path + ": image is " + std::to_string(grey->cols) + "x" +
+                         std::to_string(grey->rows) + " but rig.yml says " +
+                         std::to_string(rig_.image_width) + "x" + std::to_string(rig_.image_height));
+  return Status::Ok();
+}
+
+bool SessionReader::next(StereoFrame* f, Status* status) {
+  *status = Status::Ok();
+  if (frames_ >= 0 && next_ >= frames_) return false;
+  f->index = next_;
+  f->time_s = next_ / rig_.fps;
+  if (!video_) {
+    if (!(*status = read_image(right_files_[next_], &f->right)).ok()) return false;
+    if (!(*status = read_image(left_files_[next_], &f->left)).ok()) return false;
+  } else {
+    cv::Mat r, l;
+    if (!right_cap_.read(r) || !left_cap_.read(l)) return false;
+    to_grey(r, &f->right);
+    to_grey(l, &f->left);
+    if (f->right.cols != rig_.image_width || f->right.rows != rig_.image_height ||
+        f->left.size() != f->right.size()) {
+      *status = Status::Error(dir_ + ": video frame " + std::to_string(next_) +
+                              " size differs from rig.yml");
+      return false;
+    }
+  }
+  ++next_;
+  return true;
+}
+
+}  // namespace gazeflow

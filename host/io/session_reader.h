@@ -1,0 +1,42 @@
+// Reads a FORMATS.md session directory: rig.yml plus left/right frames, either as numbered
+// PNG folders or as two cv::VideoCapture-readable videos. Frames come out grey, in order.
+#pragma once
+#include <memory>
+#include <string>
+
+#include <opencv2/videoio.hpp>
+
+#include "engine/geometry/stereo_rig.h"
+#include "engine/pipeline/stereo_frame.h"
+#include "kernels/status.h"
+
+namespace gazeflow {
+
+class SessionReader {
+ public:
+  // Validates rig.yml and both frame sources (same frame count for folders, sizes equal to
+  // the rig's). Errors name the file and the problem.
+  Status open(const std::string& session_dir);
+
+  const StereoRig& rig() const { return rig_; }
+  const std::string& dir() const { return dir_; }
+  // Frame count (-1 when a video does not report one).
+  int frame_count() const { return frames_; }
+  bool is_video() const { return video_; }
+
+  // Reads the next frame; false at the end. A read error sets `status` and returns false.
+  bool next(StereoFrame* frame, Status* status);
+
+ private:
+  Status read_image(const std::string& path, cv::Mat* grey) const;
+
+  std::string dir_;
+  StereoRig rig_;
+  bool video_ = false;
+  std::vector<std::string> right_files_, left_files_;
+  cv::VideoCapture right_cap_, left_cap_;
+  int frames_ = 0;
+  int next_ = 0;
+};
+
+}  // namespace gazeflow

@@ -1,0 +1,69 @@
+// End-to-end helper for the accuracy tests: renders a simulator session in memory, runs the
+// FaceTracker on it with the CPU kernels and scores the poses with the evaluator.
+#pragma once
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/pipeline/face_tracker.h"
+#include "host/eval/eval_output.h"
+#include "host/eval/evaluator.h"
+#include "host/run/pose_row.h"
+#include "host/sim/simulator.h"
+#include "kernels/ncc.h"
+
+namespace gazeflow::e2e {
+
+struct E2eRun {
+  EvalReport report;
+  TrackerStats stats;
+  std::vector<PoseRow> poses;
+};
+
+// Renders `frames` frames of `scenario` (session length `seconds`) and tracks them.
+inline E2eRun run_scenario(const std::string& scenario, double seconds, int frames,
+                           TrackerOptions options = {}) {
+  E2eRun run;
+  SimOptions so;
+  so.scenario = scenario;
+  so.seconds = seconds;
+  std::unique_ptr<Simulator> sim;
+  Status s = Simulator::Create(so, &sim);
+  EXPECT_TRUE(s.ok()) << s.message();
+  if (!s.ok()) return run;
+  std::unique_ptr<FaceTracker> tracker;
+  s = FaceTracker::Create(sim->rig(), options, &tracker);
+  EXPECT_TRUE(s.ok()) << s.message();
+  if (!s.ok()) return run;
+  auto kernel = make_ncc_kernel_cpu();
+  std::vector<TruthRow> truth;
+  for (int f = 0; f < std::min(frames, sim->frame_count()); ++f) {
+    StereoFrame frame;
+    frame.index = f;
+    frame.time_s = sim->time_of(f);
+    TruthRow t;
+    sim->render(f, &frame.left, &frame.right, &t);
+    truth.push_back(t);
+    TrackRequest req;
+    tracker->prepare(frame, *kernel, &req);
+    std::vector<NccResult> res(req.jobs.size());
+    const std::vector<cv::Mat> images{frame.right, frame.left};
+    EXPECT_TRUE(kernel->run(images, req.jobs, res).ok());
+    run.poses.push_back(to_pose_row(tracker->finish(frame, req, res)));
+  }
+  run.stats = tracker->stats();
+  s = evaluate_rows(truth, run.poses, run.stats.init_frame, EvalOptions{}, &run.report);
+  EXPECT_TRUE(s.ok()) << s.message();
+  std::printf("%s, %d frames:\n%s", scenario.c_str(), frames, format_eval_table(run.report).c_str());
+  return run;
+}
+
+inline double bin_error(const std::vector<BinError>& bins, const std::string& name) {
+  for (const auto& b : bins)
+    if (b.bin == name) return b.mean_abs_err;
+  return std::nan("");
+}
+
+}  // namespace gazeflow::e2e
