@@ -12,6 +12,7 @@
 #include "engine/pipeline/face_detector.h"
 #include "engine/pipeline/model_initialiser.h"
 #include "engine/pose/camera_points.h"
+#include "engine/track/patch_warp.h"
 
 namespace gazeflow {
 
@@ -52,10 +53,19 @@ bool FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel) {
   FaceModel m;
   stats_.last_init = initialise_model(rig_, options_, *detector_, frame, kernel, rng_, &m);
   if (stats_.last_init != InitOutcome::kOk) return false;
-  for (Feature& f : m.features)
-    for (Texture& t : f.cluster)
-      if (!kernel.add_texture({t.patch, options_.track_sizes}, &t.kernel_texture_id).ok())
-        t.kernel_texture_id = -1;
+  // One atlas slot per texture and camera: each camera gets the texture warped to its view.
+  slots_.assign(m.features.size(), {});
+  for (size_t i = 0; i < m.features.size(); ++i) {
+    slots_[i].resize(m.features[i].cluster.size());
+    for (size_t k = 0; k < m.features[i].cluster.size(); ++k) {
+      Texture& t = m.features[i].cluster[k];
+      t.right_from_model = m.initial_pose();
+      for (int c = 0; c < 2; ++c)
+        if (!kernel.add_texture({t.patch, options_.track_sizes}, &slots_[i][k][c].id).ok())
+          slots_[i][k][c].id = -1;
+      t.kernel_texture_id = slots_[i][k][static_cast<int>(t.camera)].id;
+    }
+  }
   model_ = std::move(m);
   has_model_ = true;
   history_.assign(1, {frame.index, model_.initial_pose()});
@@ -75,12 +85,37 @@ void FaceTracker::drop_model(NccKernel& kernel) {
 }
 
 void FaceTracker::release(NccKernel& kernel) {
+  for (auto& feature : slots_)
+    for (auto& texture : feature)
+      for (WarpSlot& slot : texture)
+        if (slot.id >= 0) kernel.remove_texture(slot.id);
+  slots_.clear();
   for (Feature& f : model_.features)
-    for (Texture& t : f.cluster)
-      if (t.kernel_texture_id >= 0) {
-        kernel.remove_texture(t.kernel_texture_id);
-        t.kernel_texture_id = -1;
-      }
+    for (Texture& t : f.cluster) t.kernel_texture_id = -1;
+}
+
+int FaceTracker::warped_texture(NccKernel& kernel, size_t i, size_t k, Camera c, const Pose& pose) {
+  WarpSlot& slot = slots_[i][k][static_cast<int>(c)];
+  if (slot.id < 0 || !options_.warp_textures) return slot.id;
+  const Feature& f = model_.features[i];
+  const Texture& t = f.cluster[k];
+  // The cylinder's outward normal at the feature (its axis runs through the model origin).
+  cv::Vec3d n(f.position[0], 0, f.position[2]);
+  if (cv::norm(n) < 1e-6) n = {0, 0, -1};
+  cv::Matx22d A;
+  if (!texture_warp(rig_, f.position, n, t.camera, t.right_from_model, c, pose, &A))
+    A = cv::Matx22d::eye();
+  if (warp_strength(A) < options_.min_warp) A = cv::Matx22d::eye();
+  // Re-warp only when the view has changed noticeably since the slot was last written.
+  cv::Matx22d d = A - slot.A;
+  if (std::max({std::abs(d(0, 0)), std::abs(d(0, 1)), std::abs(d(1, 0)), std::abs(d(1, 1))}) <
+      options_.min_warp)
+    return slot.id;
+  cv::Mat warped;
+  if (A == cv::Matx22d::eye()) warped = t.patch;
+  else warp_texture(t.patch, A, &warped);
+  if (kernel.update_texture(slot.id, warped).ok()) slot.A = A;
+  return slot.id;
 }
 
 // Constant-velocity prediction from the last two poses (rotation through axis-angle).
@@ -96,9 +131,10 @@ Pose FaceTracker::predict(int frame) const {
   return {dR * p2.R, p2.t + k * (p2.t - p1.t)};
 }
 
-void FaceTracker::add_jobs(const Pose& pose, int radius, TrackRequest* req) const {
+void FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* req) {
   const YawPitchRoll ypr = ypr_from_rotation(pose.R);
-  for (const Feature& f : model_.features) {
+  for (size_t i = 0; i < model_.features.size(); ++i) {
+    const Feature& f = model_.features[i];
     if (!f.visible(ypr)) continue;  // §4.2.1 self-occlusion
     const cv::Vec3d X = pose.apply(f.position);
     for (Camera cam : {Camera::kRight, Camera::kLeft}) {
@@ -108,8 +144,9 @@ void FaceTracker::add_jobs(const Pose& pose, int radius, TrackRequest* req) cons
                             2 * radius + 1);
       if ((window & cv::Rect(0, 0, rig_.image_width, rig_.image_height)).area() == 0) continue;
       for (size_t k = 0; k < f.cluster.size(); ++k) {
-        if (f.cluster[k].kernel_texture_id < 0) continue;
-        req->jobs.push_back({static_cast<int>(cam), f.cluster[k].kernel_texture_id, window});
+        const int id = warped_texture(kernel, i, k, cam, pose);
+        if (id < 0) continue;
+        req->jobs.push_back({static_cast<int>(cam), id, window});
         req->slots.push_back({f.id, cam, static_cast<int>(k)});
       }
     }
@@ -142,7 +179,7 @@ void FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequ
   // While lost, search around the last good pose with wider windows.
   req->reacquire = state_ == TrackerState::kLost;
   req->predicted = req->reacquire ? history_.back().second : predict(frame.index);
-  add_jobs(req->predicted, options_.search_radius_px * (req->reacquire ? 3 : 1), req);
+  add_jobs(req->predicted, options_.search_radius_px * (req->reacquire ? 3 : 1), kernel, req);
 }
 
 FrameResult FaceTracker::finish(const StereoFrame& frame, const TrackRequest& req,

@@ -11,6 +11,7 @@
 //
 // prepare/finish of one tracker must be called in frame order from one thread at a time.
 #pragma once
+#include <array>
 #include <memory>
 #include <random>
 #include <span>
@@ -44,6 +45,10 @@ struct TrackerOptions {
   std::vector<int> track_sizes{21, 41, 61};   // §7.4.1 tracking sizes
   float track_threshold = 0.7f;        // h_tc for tracking (§5.1)
   int search_radius_px = 16;           // tracking window: (2r+1)^2 candidates around the prediction
+  // §5.1.1: warp each texture to the predicted view (affine, from the feature's tangent
+  // plane on the model cylinder) when the warp differs from identity by more than this.
+  bool warp_textures = true;
+  double min_warp = 0.03;
   ModelBuilderOptions model;
   // The joint stereo LM over both cameras' inliers: measured better than the thesis'
   // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).
@@ -107,7 +112,13 @@ class FaceTracker {
   FaceTracker(const StereoRig& rig, const TrackerOptions& options);
   bool try_initialise(const StereoFrame& frame, NccKernel& kernel);
   Pose predict(int frame) const;
-  void add_jobs(const Pose& pose, int radius, TrackRequest* req) const;
+  void add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* req);
+  // The atlas slot of texture k of feature i as seen by camera c, warped to that view.
+  struct WarpSlot {
+    int id = -1;
+    cv::Matx22d A = cv::Matx22d::eye();  // warp the slot currently holds
+  };
+  int warped_texture(NccKernel& kernel, size_t i, size_t k, Camera c, const Pose& pose);
   void drop_model(NccKernel& kernel);
 
   StereoRig rig_;
@@ -119,6 +130,7 @@ class FaceTracker {
   TrackerState state_ = TrackerState::kSearching;
   std::vector<std::pair<int, Pose>> history_;  // last successful poses (frame, pose)
   int lost_frames_ = 0;
+  std::vector<std::vector<std::array<WarpSlot, 2>>> slots_;  // [feature][texture][camera]
   TrackerStats stats_;
 };
 

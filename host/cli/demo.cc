@@ -1,96 +1,111 @@
-// `gazeflow demo`: the built-in default job. Runs the kernel self-check on the embedded
-// workloads: every available backend against the OpenCV reference, with timings.
-#include <chrono>
+// `gazeflow demo`: the built-in default job. Renders a simulator session with ground truth,
+// runs the pose pipeline on it (as `gazeflow run` does) and prints the evaluator's table.
 #include <cstdio>
+#include <filesystem>
 
 #include "host/cli/args.h"
 #include "host/cli/command.h"
-#include "host/selfcheck/ncc_workloads.h"
-#include "kernels/kernel_set.h"
+#include "host/eval/eval_output.h"
+#include "host/eval/evaluator.h"
+#include "host/run/session_runner.h"
+#include "host/sim/simulator.h"
 
 namespace gazeflow::cli {
 namespace {
 
-const char* kUsage =
-    "usage: gazeflow demo [--backend auto|vulkan|cpu] [--repeat N]\n"
+const char* const kUsage =
+    "usage: gazeflow demo [--dir DIR] [--scenario NAME] [--seconds S] [--seed N]\n"
+    "                     [--backend auto|vulkan|cpu] [--pose lm|posit]\n"
     "\n"
-    "Runs the multisize NCC kernel on the tracking workload (40 features x 2 cameras x\n"
-    "2 textures, sizes 21/41/61, 33x33 windows) and the stereo workload (150 features,\n"
-    "256-px epipolar band, sizes 25/61/91) on 1392x1040 frames, checks every result\n"
-    "against three cv::matchTemplate calls per job, and prints the timings.\n";
-
-struct Timing {
-  double ms = 0;
-  std::vector<NccResult> results;
-};
-
-Timing time_kernel(NccKernel& k, const selfcheck::Workload& w, int repeat, Status* status) {
-  Timing t;
-  const std::vector<NccJob> jobs = selfcheck::load_workload(k, w);
-  t.results.resize(jobs.size());
-  *status = k.run(w.images, jobs, t.results);  // warm-up (and Vulkan upload)
-  if (!status->ok()) return t;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < repeat && status->ok(); ++i) *status = k.run(w.images, jobs, t.results);
-  t.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / repeat;
-  return t;
-}
+    "Renders a simulated stereo session (default: 10 s of `driving`) into DIR/session,\n"
+    "tracks it into DIR/out (poses.csv, summary.json) and scores it against the ground\n"
+    "truth (DIR/out/eval.json), printing the thesis' Table 7.1 layout. DIR defaults to\n"
+    "./gazeflow-demo. Scenarios: yaw_sweep, pitch_roll, driving, night, fast.\n";
 
 int run_demo(int argc, char** argv) {
-  Args args({"backend", "repeat"}, {});
+  Args args({"dir", "scenario", "seconds", "seed", "backend", "pose"}, {});
   if (!args.parse(argc, argv)) {
-    std::fprintf(stderr, "gazeflow demo: %s\n%s", args.error().c_str(), kUsage);
-    return 2;
+    std::fprintf(stderr, "gazeflow demo: %s (see --help)\n", args.error().c_str());
+    return kExitUsage;
   }
   if (args.help()) {
     std::fputs(kUsage, stdout);
-    return 0;
+    return kExitOk;
   }
-  int repeat = 5;
-  if (!args.get_int("repeat", &repeat) || repeat < 1) {
-    std::fprintf(stderr, "gazeflow demo: --repeat must be a positive integer\n");
-    return 2;
+  SimOptions sim;
+  sim.scenario = args.get_or("scenario", "driving");
+  sim.seconds = 10;
+  int seed = 1;
+  if (!args.get_double("seconds", &sim.seconds) || !args.get_int("seed", &seed)) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", args.error().c_str());
+    return kExitUsage;
   }
-  auto backend = parse_backend(args.get_or("backend", "auto"));
-  if (!backend) {
-    std::fprintf(stderr, "gazeflow demo: --backend must be auto, vulkan or cpu\n");
-    return 2;
-  }
-  KernelSet kernels;
-  if (Status s = make_kernel_set({*backend, false}, &kernels); !s.ok()) {
+  sim.seed = static_cast<uint32_t>(seed);
+  if (Status s = sim.Check(); !s.ok()) {
     std::fprintf(stderr, "gazeflow demo: %s\n", s.message().c_str());
-    return 1;
+    return kExitUsage;
+  }
+  RunOptions run;
+  if (Status s = parse_run_options([&](const std::string& k) { return args.get(k); }, &run); !s.ok()) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", s.message().c_str());
+    return kExitUsage;
+  }
+  const std::filesystem::path dir = args.get_or("dir", "gazeflow-demo");
+  const std::string session = (dir / "session").string(), out = (dir / "out").string();
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "gazeflow demo: %s: %s\n", dir.c_str(), ec.message().c_str());
+    return kExitBadInput;
+  }
+
+  const bool tty = ProgressLine::stderr_is_tty();
+  std::fprintf(stderr, "gazeflow demo: rendering %.0f s of '%s' into %s\n", sim.seconds,
+               sim.scenario.c_str(), session.c_str());
+  Status s = render_session(sim, session, [&](int f, int n) {
+    if (tty && (f % 10 == 0 || f + 1 == n)) std::fprintf(stderr, "\r  frame %d/%d", f + 1, n);
+  });
+  if (tty) std::fprintf(stderr, "\n");
+  if (!s.ok()) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", s.message().c_str());
+    return kExitBadInput;
+  }
+
+  KernelSet kernels;
+  if (Status k = make_kernel_set({run.backend, false}, &kernels); !k.ok()) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", k.message().c_str());
+    return kExitBadInput;
   }
   std::fprintf(stderr, "gazeflow: %s\n", kernels.log.c_str());
-
-  const std::string samples = "/usr/share/doc/opencv-doc/examples/data";
-  int failures = 0;
-  for (const auto& w : {selfcheck::tracking_workload(samples), selfcheck::stereo_workload(samples)}) {
-    Status s;
-    auto reference = make_ncc_kernel_opencv();
-    Timing ref = time_kernel(*reference, w, 1, &s);
-    Timing got = time_kernel(*kernels.ncc, w, repeat, &s);
-    if (!s.ok()) {
-      std::fprintf(stderr, "gazeflow demo: %s workload: %s\n", w.name.c_str(), s.message().c_str());
-      return 1;
-    }
-    int peak_mismatch = 0;
-    double max_diff = 0;
-    for (size_t i = 0; i < ref.results.size(); ++i) {
-      peak_mismatch += ref.results[i].peak != got.results[i].peak;
-      max_diff = std::max(max_diff, double(std::abs(ref.results[i].score - got.results[i].score)));
-    }
-    failures += peak_mismatch > 0 || max_diff > 3e-3;
-    std::printf("%-8s %4zu jobs  %s %7.2f ms  opencv reference %7.2f ms  speed-up %.2fx  "
-                "peaks differing %d  max |score diff| %.1e  %s\n",
-                w.name.c_str(), w.jobs.size(), kernels.ncc->name(), got.ms, ref.ms,
-                ref.ms / got.ms, peak_mismatch, max_diff, peak_mismatch || max_diff > 3e-3 ? "FAIL" : "ok");
+  ProgressLine progress(stderr, tty);
+  std::vector<SessionReport> reports;
+  s = run_sessions({{session, out}}, run, kernels, &progress, &reports);
+  if (!s.ok() || reports.empty()) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", s.message().c_str());
+    return kExitBadInput;
   }
-  return failures ? 1 : 0;
+  const SessionReport& r = reports.front();
+  if (r.exit_code != kExitOk) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", r.message.c_str());
+    return r.exit_code;
+  }
+  std::printf("tracked %d frames (%d with a pose) at %.1f fps with the %s backend -> %s\n",
+              r.summary.frames, r.summary.frames_with_pose, r.summary.fps,
+              backend_name(kernels.backend).data(), out.c_str());
+
+  EvalReport report;
+  if (Status e = evaluate(session, out, &report); !e.ok()) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", e.message().c_str());
+    return kExitBadInput;
+  }
+  std::fputs(format_eval_table(report).c_str(), stdout);
+  std::printf("scores written to %s/eval.json\n", out.c_str());
+  return kExitOk;
 }
 
 }  // namespace
 
-GAZEFLOW_COMMAND(demo, "demo", "run the built-in default job (kernel self-check for now)", run_demo);
+GAZEFLOW_COMMAND(demo, "demo", "render a simulated session, track it and score it (default job)",
+                 run_demo);
 
 }  // namespace gazeflow::cli
