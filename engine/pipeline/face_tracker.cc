@@ -176,9 +176,16 @@ void FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequ
     req->has_ready = true;
     return;
   }
-  // While lost, search around the last good pose with wider windows.
+  // While lost, search with wider windows around the last good pose and, on alternate
+  // frames, around the frontal pose at the last position: drivers return to look ahead,
+  // and finding the old model there keeps the rotation reference.
   req->reacquire = state_ == TrackerState::kLost;
-  req->predicted = req->reacquire ? history_.back().second : predict(frame.index);
+  if (!req->reacquire) {
+    req->predicted = predict(frame.index);
+  } else {
+    req->predicted = history_.back().second;
+    if (lost_frames_ % 2 == 1) req->predicted.R = cv::Matx33d::eye();
+  }
   add_jobs(req->predicted, options_.search_radius_px * (req->reacquire ? 3 : 1), kernel, req);
 }
 

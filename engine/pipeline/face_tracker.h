@@ -50,6 +50,10 @@ struct TrackerOptions {
   bool warp_textures = true;
   double min_warp = 0.03;
   ModelBuilderOptions model;
+  // Frontality of a new model (§4.1: the driver looks at the rig): mean feature azimuth
+  // around V0 and the smaller share of features on one side of it.
+  double max_mean_azimuth_deg = 12;
+  double min_side_fraction = 0.3;
   // The joint stereo LM over both cameras' inliers: measured better than the thesis'
   // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).
   StereoPoseOptions pose = [] {
@@ -61,9 +65,10 @@ struct TrackerOptions {
   // A pose this far (deg) from the constant-velocity prediction is a tracking failure, not
   // a head movement: 30 fps heads turn < 200 deg/s (§7.4), so a few deg per frame.
   double max_rotation_jump_deg = 20;
-  // Re-acquisition after a loss: search the model's features around the detected face
-  // with frontal textures for this many frames, then build a new model.
-  int reacquire_frames = 15;
+  // Re-acquisition after a loss: the model's features are searched around the last good
+  // and the frontal pose for this many frames (2 s at 30 fps) before a new model, with a
+  // new rotation reference, is built from the next frontal face.
+  int reacquire_frames = 60;
   uint32_t seed = 1;                   // RANSAC and cylinder-fit RNG (deterministic)
 
   bool Check(std::string* error) const;

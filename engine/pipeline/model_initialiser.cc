@@ -45,6 +45,7 @@ const char* init_outcome_name(InitOutcome o) {
     case InitOutcome::kFewCorners: return "too few corners on the face";
     case InitOutcome::kFewMatches: return "too few stereo matches";
     case InitOutcome::kModelRejected: return "model rejected (cylinder fit or too few features)";
+    case InitOutcome::kNotFrontal: return "face not frontal (features lopsided around the view vector)";
   }
   return "?";
 }
@@ -98,6 +99,19 @@ InitOutcome initialise_model(const StereoRig& rig, const TrackerOptions& o, Face
   FaceModel built;
   if (!build_face_model(rig, candidates, frame.index, o.model, rng, &built).ok())
     return InitOutcome::kModelRejected;
+  // §4.1 assumes the driver looks at the rig: then the features spread evenly on both
+  // sides of the view vector V0. Viola-Jones also fires on turned heads (and a model built
+  // there would carry their rotation as the reference), so lopsided models are refused.
+  double sum = 0;
+  int left_side = 0;
+  for (const Feature& f : built.features) {
+    sum += f.azimuth_deg;
+    left_side += f.azimuth_deg < 0;
+  }
+  const double n = static_cast<double>(built.features.size());
+  const double balance = std::min(left_side, static_cast<int>(n) - left_side) / n;
+  if (std::abs(sum / n) > o.max_mean_azimuth_deg || balance < o.min_side_fraction)
+    return InitOutcome::kNotFrontal;
   *model = std::move(built);
   return InitOutcome::kOk;
 }

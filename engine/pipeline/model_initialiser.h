@@ -13,7 +13,7 @@ namespace gazeflow {
 
 struct TrackerOptions;
 
-enum class InitOutcome { kOk, kNoFace, kFewCorners, kFewMatches, kModelRejected };
+enum class InitOutcome { kOk, kNoFace, kFewCorners, kFewMatches, kModelRejected, kNotFrontal };
 const char* init_outcome_name(InitOutcome o);
 
 // Builds `model` from `frame` (textures not yet in the kernel atlas). On failure `model`

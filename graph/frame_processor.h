@@ -1,0 +1,26 @@
+// The per-session stateful stage a session graph drives, split around the NCC kernel like
+// FaceTracker (engine/pipeline/face_tracker.h) so that kernel work can be batched across
+// sessions. TrackerProcessor adapts FaceTracker; tests use fakes.
+#pragma once
+#include <span>
+
+#include "engine/pipeline/face_tracker.h"
+#include "engine/pipeline/frame_result.h"
+#include "engine/pipeline/stereo_frame.h"
+#include "kernels/ncc.h"
+
+namespace gazeflow {
+
+// The graph calls prepare(n), then (after the kernel ran request->jobs on the images
+// {frame.right, frame.left}) finish(n), then prepare(n + 1): never concurrently, always in
+// frame order. `kernel` is shared with other sessions (thread-safe, see LockedKernel).
+// Exceptions are caught by the graph and stop the session with an error.
+class FrameProcessor {
+ public:
+  virtual ~FrameProcessor() = default;
+  virtual void prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) = 0;
+  virtual FrameResult finish(const StereoFrame& frame, const TrackRequest& request,
+                             std::span<const NccResult> results) = 0;
+};
+
+}  // namespace gazeflow

@@ -1,0 +1,32 @@
+// An NccKernel that forwards every call to another one under a mutex, so that the sessions of
+// one graph can share a kernel: trackers add/remove textures while the batcher runs jobs.
+#pragma once
+#include <mutex>
+
+#include "kernels/ncc.h"
+
+namespace gazeflow {
+
+// Each call runs inside tbb::this_task_arena::isolate: a thread that holds the mutex and
+// waits inside the kernel's own parallel_for must not steal a graph task that would block
+// on the same mutex (a self-deadlock otherwise).
+class LockedKernel final : public NccKernel {
+ public:
+  explicit LockedKernel(NccKernel& inner) : inner_(inner) {}
+
+  const char* name() const override { return inner_.name(); }
+  Status add_texture(const NccTexture& texture, int* id) override;
+  Status update_texture(int id, const cv::Mat& patch) override;
+  Status remove_texture(int id) override;
+  Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+             std::span<NccResult> results, const NccRunOptions& options = {},
+             NccMaps* maps = nullptr) override;
+
+  NccKernel& inner() { return inner_; }
+
+ private:
+  NccKernel& inner_;
+  std::mutex mutex_;
+};
+
+}  // namespace gazeflow

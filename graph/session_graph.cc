@@ -1,0 +1,329 @@
+// Wiring of the session graph (see session_graph.h and docs/graph.md for the design).
+#include "graph/session_graph.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <tuple>
+
+#include <tbb/flow_graph.h>
+
+namespace gazeflow {
+namespace flow = tbb::flow;
+
+namespace {
+
+struct Session;
+
+// One frame travelling through a session's chain (or the session's end marker). The kernel
+// node sees it as a KernelRequest.
+struct FrameWork final : KernelRequest {
+  Session* session = nullptr;
+  size_t seq = 0;     // position in the session: what both sequencers order by
+  bool end = false;   // end-of-session marker, the last seq of its session
+  bool skip = false;  // the session stopped at an earlier frame: passes through untouched
+  StereoFrame frame;
+  cv::Mat image_store[2];  // {right, left}: what TrackRequest jobs index
+  TrackRequest request;
+  std::vector<NccResult> kernel_results;
+  FrameResult result;
+};
+using WorkPtr = std::shared_ptr<FrameWork>;
+using TwoPorts = std::tuple<WorkPtr, flow::continue_msg>;
+using Stage = flow::multifunction_node<WorkPtr, TwoPorts>;
+
+std::string exception_text(std::exception_ptr e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const std::exception& x) {
+    return x.what();
+  } catch (...) {
+    return "unknown exception";
+  }
+}
+
+std::string frame_prefix(const FrameWork& w) {
+  return "frame " + std::to_string(w.frame.index) + ": ";
+}
+
+}  // namespace
+
+struct SessionGraph::Impl {
+  Impl(SessionGraph& owner)
+      : owner(owner),
+        kernel_node(g, flow::serial, [this](flow::continue_msg) { return dispatch(); }) {}
+  // Tasks spawned while wiring (buffer forwarding) may still be queued when run() was never
+  // called: let them finish before the nodes they point at are destroyed.
+  ~Impl() {
+    try {
+      g.wait_for_all();
+    } catch (...) {
+    }
+  }
+
+  flow::continue_msg dispatch();
+  void start_next();
+
+  SessionGraph& owner;
+  flow::graph g;
+  // Shared by every session: each prepare that queued a request sends one tick; a tick
+  // drains whatever is queued by then into one kernel call (later ticks may find nothing).
+  flow::function_node<flow::continue_msg, flow::continue_msg> kernel_node;
+  std::vector<std::unique_ptr<Session>> sessions;
+  std::mutex start_mutex;
+  size_t next_to_start = 0;
+};
+
+namespace {
+
+struct Session {
+  Session(SessionGraph::Impl& impl, SessionSpec spec, NccKernel& kernel, KernelBatcher& batcher,
+          int in_flight)
+      : impl(impl),
+        spec(std::move(spec)),
+        kernel(kernel),
+        batcher(batcher),
+        source(impl.g, [this](tbb::flow_control& fc) { return read(fc); }),
+        limiter(impl.g, static_cast<size_t>(in_flight)),
+        order_in(impl.g, [](const WorkPtr& w) { return w->seq; }),
+        token(impl.g, 1),
+        prepare(impl.g, flow::serial,
+                [this](const WorkPtr& w, Stage::output_ports_type& out) { run_prepare(w, out); }),
+        finish(impl.g, flow::serial,
+               [this](const WorkPtr& w, Stage::output_ports_type& out) { run_finish(w, out); }),
+        order_out(impl.g, [](const WorkPtr& w) { return w->seq; }),
+        sink(impl.g, flow::serial, [this](const WorkPtr& w) { return write(w); }) {
+    // Frames in flight: source → limiter … sink → limiter.decrementer().
+    flow::make_edge(source, limiter);
+    flow::make_edge(limiter, order_in);
+    // Token of 1 around prepare…finish: prepare(n+1) waits for finish(n), whose pose the
+    // tracker needs for its prediction; reading runs ahead meanwhile.
+    flow::make_edge(order_in, token);
+    flow::make_edge(token, prepare);
+    flow::make_edge(flow::output_port<0>(prepare), finish);
+    flow::make_edge(flow::output_port<1>(prepare), impl.kernel_node);
+    flow::make_edge(flow::output_port<1>(finish), token.decrementer());
+    flow::make_edge(flow::output_port<0>(finish), order_out);
+    flow::make_edge(order_out, sink);
+    flow::make_edge(sink, limiter.decrementer());
+  }
+
+  // The first error by frame order wins, so the reported error never depends on timing.
+  void fail(size_t seq, Status s) {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    if (error.ok() || seq < error_seq) {
+      error = std::move(s);
+      error_seq = seq;
+    }
+    stop_reading = true;
+  }
+  Status final_status() {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    return error;
+  }
+
+  WorkPtr read(tbb::flow_control& fc) {
+    if (end_sent) {
+      fc.stop();
+      return nullptr;
+    }
+    if (!started) {
+      started = true;
+      if (spec.on_start) spec.on_start();
+    }
+    auto w = std::make_shared<FrameWork>();
+    w->session = this;
+    w->seq = next_seq++;
+    if (!stop_reading) {
+      Status st;
+      bool got = false;
+      try {
+        got = spec.source->next(&w->frame, &st);
+      } catch (...) {
+        st = Status::Error("frame source: " + exception_text(std::current_exception()));
+        got = false;
+      }
+      if (got) return w;
+      if (!st.ok()) fail(w->seq, st);
+    }
+    w->end = true;
+    end_sent = true;
+    return w;
+  }
+
+  void run_prepare(const WorkPtr& w, Stage::output_ports_type& out) {
+    if (w->end) {
+      std::get<0>(out).try_put(w);
+      return;
+    }
+    // Set by finish(k) or prepare(k) only, which ran before this prepare (token order), so
+    // the frames skipped after a failure are always the same ones.
+    if (processing_failed) {
+      w->skip = true;
+      std::get<0>(out).try_put(w);
+      return;
+    }
+    try {
+      spec.processor->prepare(w->frame, kernel, &w->request);
+    } catch (...) {
+      stop_processing(*w, "prepare: " + exception_text(std::current_exception()));
+      std::get<0>(out).try_put(w);
+      return;
+    }
+    if (w->request.has_ready || w->request.jobs.empty()) {
+      std::get<0>(out).try_put(w);
+      return;
+    }
+    w->image_store[0] = w->frame.right;
+    w->image_store[1] = w->frame.left;
+    w->images = std::span<const cv::Mat>(w->image_store, 2);
+    w->jobs = w->request.jobs;
+    w->kernel_results.assign(w->request.jobs.size(), NccResult{});
+    w->results = w->kernel_results;
+    batcher.submit(w);
+    std::get<1>(out).try_put(flow::continue_msg());
+  }
+
+  void run_finish(const WorkPtr& w, Stage::output_ports_type& out) {
+    if (!w->end && !w->skip) {
+      if (!w->status.ok()) {
+        stop_processing(*w, "NCC kernel: " + w->status.message());
+      } else {
+        try {
+          w->result = spec.processor->finish(w->frame, w->request, w->kernel_results);
+        } catch (...) {
+          stop_processing(*w, "finish: " + exception_text(std::current_exception()));
+        }
+      }
+    }
+    // The images are not needed downstream: free them while the row waits for the sink.
+    w->frame.right.release();
+    w->frame.left.release();
+    w->image_store[0].release();
+    w->image_store[1].release();
+    w->images = {};
+    std::get<0>(out).try_put(w);
+    std::get<1>(out).try_put(flow::continue_msg());  // prepare(n+1) may start
+  }
+
+  flow::continue_msg write(const WorkPtr& w) {
+    if (w->end) {
+      const Status s = final_status();
+      if (spec.on_end) {
+        try {
+          spec.on_end(s);
+        } catch (...) {
+        }
+      }
+      ended = true;
+      impl.start_next();
+    } else if (!w->skip && !sink_failed) {
+      Status s;
+      try {
+        s = spec.on_result ? spec.on_result(w->result) : Status::Ok();
+      } catch (...) {
+        s = Status::Error("result sink: " + exception_text(std::current_exception()));
+      }
+      if (!s.ok()) {
+        sink_failed = true;
+        fail(w->seq, s);
+      }
+    }
+    return flow::continue_msg();
+  }
+
+  void stop_processing(FrameWork& w, const std::string& why) {
+    processing_failed = true;
+    w.skip = true;
+    fail(w.seq, Status::Error(frame_prefix(w) + why));
+  }
+
+  SessionGraph::Impl& impl;
+  SessionSpec spec;
+  NccKernel& kernel;
+  KernelBatcher& batcher;
+
+  // Source state (source body only: input_node calls it serially).
+  size_t next_seq = 0;
+  bool end_sent = false, started = false;
+  std::atomic<bool> stop_reading{false};     // any failure: read no further frames
+  std::atomic<bool> processing_failed{false};  // prepare/kernel/finish failed at some frame
+  bool sink_failed = false;                  // sink body only
+  std::atomic<bool> ended{false};
+  std::mutex error_mutex;
+  Status error;
+  size_t error_seq = 0;
+
+  flow::input_node<WorkPtr> source;
+  flow::limiter_node<WorkPtr> limiter;
+  flow::sequencer_node<WorkPtr> order_in;
+  flow::limiter_node<WorkPtr> token;
+  Stage prepare;
+  Stage finish;
+  flow::sequencer_node<WorkPtr> order_out;
+  flow::function_node<WorkPtr, flow::continue_msg> sink;
+};
+
+}  // namespace
+
+flow::continue_msg SessionGraph::Impl::dispatch() {
+  for (auto& r : owner.batcher_.dispatch()) {
+    auto w = std::static_pointer_cast<FrameWork>(r);
+    w->session->finish.try_put(w);
+  }
+  return flow::continue_msg();
+}
+
+void SessionGraph::Impl::start_next() {
+  std::lock_guard<std::mutex> lock(start_mutex);
+  if (next_to_start < sessions.size()) sessions[next_to_start++]->source.activate();
+}
+
+bool SessionGraphOptions::Check(std::string* error) const {
+  if (in_flight < 1) {
+    *error = "in_flight must be at least 1 (got " + std::to_string(in_flight) + ")";
+    return false;
+  }
+  if (max_concurrent_sessions < 0) {
+    *error = "max_concurrent_sessions must be >= 0 (got " +
+             std::to_string(max_concurrent_sessions) + ")";
+    return false;
+  }
+  return true;
+}
+
+SessionGraph::SessionGraph(NccKernel& kernel, const SessionGraphOptions& options)
+    : options_(options), locked_(kernel), batcher_(locked_), impl_(std::make_unique<Impl>(*this)) {}
+
+SessionGraph::~SessionGraph() = default;
+
+int SessionGraph::add_session(SessionSpec spec) {
+  impl_->sessions.push_back(std::make_unique<Session>(*impl_, std::move(spec), locked_, batcher_,
+                                                      std::max(1, options_.in_flight)));
+  return static_cast<int>(impl_->sessions.size()) - 1;
+}
+
+Status SessionGraph::run() {
+  std::string why;
+  if (!options_.Check(&why)) return Status::Error("session graph: " + why);
+  for (const auto& s : impl_->sessions)
+    if (!s->spec.source || !s->spec.processor)
+      return Status::Error("session graph: a session has no source or no processor");
+  const size_t n = impl_->sessions.size();
+  const size_t first = options_.max_concurrent_sessions > 0
+                           ? std::min(n, static_cast<size_t>(options_.max_concurrent_sessions))
+                           : n;
+  try {
+    for (size_t i = 0; i < first; ++i) impl_->start_next();
+    impl_->g.wait_for_all();
+  } catch (...) {
+    return Status::Error("session graph: " + exception_text(std::current_exception()));
+  }
+  for (size_t i = 0; i < n; ++i)
+    if (!impl_->sessions[i]->ended)
+      return Status::Error("session graph: session " + std::to_string(i) + " did not finish");
+  return Status::Ok();
+}
+
+}  // namespace gazeflow

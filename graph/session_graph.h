@@ -1,0 +1,79 @@
+// The TBB flow graph that runs one or many sessions (docs/graph.md). Per session:
+//   source -> limiter(in_flight) -> sequencer -> token(1) -> prepare -> [kernel] -> finish
+//          -> sequencer -> sink (-> limiter), finish -> token
+// where [kernel] is one serial node shared by every session that concatenates the requests
+// pending at the same time into one NccKernel::run call (KernelBatcher).
+//
+//   SessionGraph graph(kernel, {});
+//   graph.add_session(spec);  // source, processor, on_result, on_end
+//   Status s = graph.run();   // blocks until every session ended
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/pipeline/frame_result.h"
+#include "graph/frame_processor.h"
+#include "graph/frame_source.h"
+#include "graph/kernel_batcher.h"
+#include "graph/locked_kernel.h"
+#include "kernels/ncc.h"
+#include "kernels/status.h"
+
+namespace gazeflow {
+
+struct SessionGraphOptions {
+  // Frames of one session between its source and its sink (decoded ahead of tracking while
+  // the tracker works on an earlier frame). At least 1.
+  int in_flight = 4;
+  // Sessions running at the same time; the others start as these end (0 = all at once).
+  int max_concurrent_sessions = 0;
+
+  bool Check(std::string* error) const;
+};
+
+struct SessionSpec {
+  FrameSource* source = nullptr;        // not owned; used by one thread at a time
+  FrameProcessor* processor = nullptr;  // not owned
+  // Each frame's result, in frame order, one call at a time for this session (calls of
+  // different sessions run concurrently). An error stops the session with that error.
+  std::function<Status(const FrameResult&)> on_result;
+  // Once, after the last on_result: Ok at the end of the frames, else why the session stopped
+  // (read error, kernel error, exception in the processor, on_result error).
+  std::function<void(const Status&)> on_end;
+  // Called just before the session's first frame is read (it may wait for a slot).
+  std::function<void()> on_start;
+};
+
+class SessionGraph {
+ public:
+  // `kernel` is wrapped in a LockedKernel; processors receive the wrapper. It must outlive
+  // run(); use it directly again only once run() has returned.
+  SessionGraph(NccKernel& kernel, const SessionGraphOptions& options);
+  ~SessionGraph();
+  SessionGraph(const SessionGraph&) = delete;
+  SessionGraph& operator=(const SessionGraph&) = delete;
+
+  // Sessions run in the order added when max_concurrent_sessions limits them. Returns the
+  // session's index.
+  int add_session(SessionSpec spec);
+
+  // Runs every session added so far to its end. An error only when the graph itself failed
+  // (session errors go to their on_end). Call once.
+  Status run();
+
+  // What the shared kernel node did (dispatches < requests when sessions were batched).
+  BatchStats batch_stats() const { return batcher_.stats(); }
+  NccKernel& shared_kernel() { return locked_; }
+
+  struct Impl;  // the TBB nodes (session_graph.cc)
+
+ private:
+  SessionGraphOptions options_;
+  LockedKernel locked_;
+  KernelBatcher batcher_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gazeflow

@@ -1,0 +1,31 @@
+// FrameProcessor over the real per-session pipeline, FaceTracker (chapters 4-5).
+#pragma once
+#include <memory>
+
+#include "engine/pipeline/face_tracker.h"
+#include "graph/frame_processor.h"
+
+namespace gazeflow {
+
+class TrackerProcessor final : public FrameProcessor {
+ public:
+  static Status Create(const StereoRig& rig, const TrackerOptions& options,
+                       std::unique_ptr<TrackerProcessor>* out);
+
+  void prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) override {
+    tracker_->prepare(frame, kernel, request);
+  }
+  FrameResult finish(const StereoFrame& frame, const TrackRequest& request,
+                     std::span<const NccResult> results) override {
+    return tracker_->finish(frame, request, results);
+  }
+
+  FaceTracker& tracker() { return *tracker_; }
+  const FaceTracker& tracker() const { return *tracker_; }
+
+ private:
+  explicit TrackerProcessor(std::unique_ptr<FaceTracker> t) : tracker_(std::move(t)) {}
+  std::unique_ptr<FaceTracker> tracker_;
+};
+
+}  // namespace gazeflow

@@ -1,0 +1,110 @@
+// `gazeflow batch`: many session directories in one process and one graph (kernel jobs of
+// concurrent sessions batched into shared dispatches), outputs in ROOT/<session name>/.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "host/cli/args.h"
+#include "host/cli/command.h"
+#include "host/run/output_names.h"
+#include "host/run/session_runner.h"
+
+namespace gazeflow::cli {
+namespace {
+
+const char* const kUsage =
+    "usage: gazeflow batch SESSION... -o ROOT [options]\n"
+    "\n"
+    "Runs `gazeflow run` on every SESSION in one process and one flow graph; the NCC kernel\n"
+    "requests of sessions running at the same time share kernel dispatches. Each session\n"
+    "writes ROOT/<its directory name>/poses.csv and summary.json (clashing names get a -2,\n"
+    "-3, ... suffix). Prints one line per session at the end.\n"
+    "\n"
+    "options:\n"
+    "  -o, --out ROOT         output root, created if missing (required)\n"
+    "  -j N                   sessions running at the same time (default: all, at most\n"
+    "                         twice the CPU cores and at least 4)\n"
+    "  --backend B            NCC kernel backend: auto (default), vulkan or cpu\n"
+    "  --pose P               pose solver inside RANSAC: lm (default) or posit\n"
+    "  --max-frames N         process at most N frames per session\n"
+    "  --seed N               RANSAC / model-fit random seed (default 1)\n"
+    "  --in-flight N          frames read ahead of tracking per session (default 4)\n"
+    "\n"
+    "exit codes: the worst over the sessions, bad input (1) > no face (3) > ok (0); 2 for\n"
+    "a usage error. Per session as for `gazeflow run`:\n"
+    "  0  ok\n"
+    "  1  bad input: unreadable session, bad rig.yml, frame read error, unwritable output\n"
+    "  2  usage error\n"
+    "  3  the session ended without ever finding a face (summary.json has init_frame -1)\n";
+
+int run_batch(int argc, char** argv) {
+  std::set<std::string> names{"o", "out", "j"};
+  for (const auto& n : run_option_names()) names.insert(n);
+  Args args(names, {});
+  if (!args.parse(argc, argv)) {
+    std::fprintf(stderr, "gazeflow batch: %s (see --help)\n", args.error().c_str());
+    return kExitUsage;
+  }
+  if (args.help()) {
+    std::fputs(kUsage, stdout);
+    return kExitOk;
+  }
+  const auto root = args.has("out") ? args.get("out") : args.get("o");
+  if (args.positional().empty() || !root || root->empty()) {
+    std::fprintf(stderr, "gazeflow batch: needs SESSION... and -o ROOT (see --help)\n");
+    return kExitUsage;
+  }
+  RunOptions options;
+  if (Status s = parse_run_options([&](const std::string& k) { return args.get(k); }, &options);
+      !s.ok()) {
+    std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
+    return kExitUsage;
+  }
+
+  KernelSet kernels;
+  if (Status s = make_kernel_set({options.backend, false}, &kernels); !s.ok()) {
+    std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
+    return kExitBadInput;
+  }
+  std::fprintf(stderr, "gazeflow: %s\n", kernels.log.c_str());
+
+  const std::vector<std::string>& sessions = args.positional();
+  const std::vector<std::string> out_names = unique_output_names(sessions);
+  std::vector<SessionJob> jobs;
+  for (size_t i = 0; i < sessions.size(); ++i)
+    jobs.push_back({sessions[i], *root + "/" + out_names[i]});
+
+  ProgressLine progress(stderr, ProgressLine::stderr_is_tty());
+  std::vector<SessionReport> reports;
+  BatchStats batch;
+  const Status s = run_sessions(jobs, options, kernels, &progress, &reports, &batch);
+  if (!s.ok()) std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
+
+  size_t width = 7;
+  for (const auto& n : out_names) width = std::max(width, n.size());
+  std::printf("%-*s  exit  frames    pose  init    fps  note\n", static_cast<int>(width), "session");
+  int code = s.ok() ? kExitOk : kExitBadInput;
+  for (size_t i = 0; i < reports.size(); ++i) {
+    const SessionReport& r = reports[i];
+    const RunSummary& m = r.summary;
+    if (r.summary_written)
+      std::printf("%-*s  %4d  %6d  %6d  %4d  %5.1f  %s\n", static_cast<int>(width),
+                  out_names[i].c_str(), r.exit_code, m.frames, m.frames_with_pose, m.init_frame,
+                  m.fps, r.message.c_str());
+    else
+      std::printf("%-*s  %4d  %6s  %6s  %4s  %5s  %s\n", static_cast<int>(width),
+                  out_names[i].c_str(), r.exit_code, "-", "-", "-", "-", r.message.c_str());
+    code = worse_exit(code, r.exit_code);
+  }
+  std::fprintf(stderr, "gazeflow batch: %lld kernel requests in %lld dispatches (at most %d per dispatch)\n",
+               static_cast<long long>(batch.requests), static_cast<long long>(batch.dispatches),
+               batch.max_requests);
+  return code;
+}
+
+}  // namespace
+
+GAZEFLOW_COMMAND(batch, "batch", "run many sessions in one graph with shared kernel batches",
+                 run_batch);
+
+}  // namespace gazeflow::cli

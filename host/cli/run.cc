@@ -1,0 +1,91 @@
+// `gazeflow run`: one session directory through the session graph -> OUT/poses.csv (row by
+// row) and OUT/summary.json (docs/graph.md).
+#include <cstdio>
+#include <string>
+
+#include "host/cli/args.h"
+#include "host/cli/command.h"
+#include "host/run/session_runner.h"
+
+namespace gazeflow::cli {
+namespace {
+
+const char* const kUsage =
+    "usage: gazeflow run SESSION -o OUT [options]\n"
+    "\n"
+    "Tracks the head pose through a session directory (rig.yml + left/right frames or\n"
+    "videos, see FORMATS.md). Writes OUT/poses.csv one row per frame as frames complete and\n"
+    "OUT/summary.json at the end (init_frame, frame counts, tracker statistics, backend,\n"
+    "timings). A progress line is shown on stderr when it is a terminal.\n"
+    "\n"
+    "options:\n"
+    "  -o, --out OUT          output directory, created if missing (required)\n"
+    "  --backend B            NCC kernel backend: auto (default), vulkan or cpu\n"
+    "  --pose P               pose solver inside RANSAC: lm (default) or posit\n"
+    "  --max-frames N         process at most N frames\n"
+    "  --seed N               RANSAC / model-fit random seed (default 1)\n"
+    "  --in-flight N          frames read ahead of tracking (default 4)\n"
+    "\n"
+    "exit codes:\n"
+    "  0  ok\n"
+    "  1  bad input: unreadable session, bad rig.yml, frame read error, unwritable output\n"
+    "     (one-line error naming the file; rows already written are kept)\n"
+    "  2  usage error\n"
+    "  3  the session ended without ever finding a face (summary.json has init_frame -1)\n";
+
+int run_run(int argc, char** argv) {
+  std::set<std::string> names{"o", "out"};
+  for (const auto& n : run_option_names()) names.insert(n);
+  Args args(names, {});
+  if (!args.parse(argc, argv)) {
+    std::fprintf(stderr, "gazeflow run: %s (see --help)\n", args.error().c_str());
+    return kExitUsage;
+  }
+  if (args.help()) {
+    std::fputs(kUsage, stdout);
+    return kExitOk;
+  }
+  const auto out = args.has("out") ? args.get("out") : args.get("o");
+  if (args.positional().size() != 1 || !out || out->empty()) {
+    std::fprintf(stderr, "gazeflow run: needs one SESSION and -o OUT (see --help)\n");
+    return kExitUsage;
+  }
+  RunOptions options;
+  if (Status s = parse_run_options([&](const std::string& k) { return args.get(k); }, &options);
+      !s.ok()) {
+    std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
+    return kExitUsage;
+  }
+
+  KernelSet kernels;
+  if (Status s = make_kernel_set({options.backend, false}, &kernels); !s.ok()) {
+    std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
+    return kExitBadInput;
+  }
+  std::fprintf(stderr, "gazeflow: %s\n", kernels.log.c_str());
+
+  ProgressLine progress(stderr, ProgressLine::stderr_is_tty());
+  std::vector<SessionReport> reports;
+  const Status s = run_sessions({{args.positional()[0], *out}}, options, kernels, &progress,
+                                &reports);
+  if (!s.ok()) {
+    std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
+    return kExitBadInput;
+  }
+  const SessionReport& r = reports.front();
+  if (r.exit_code != kExitOk) std::fprintf(stderr, "gazeflow run: %s\n", r.message.c_str());
+  if (r.summary_written) {
+    const RunSummary& m = r.summary;
+    std::printf("%s: %d frames, %d with pose, init_frame %d, %.1f fps -> %s\n",
+                r.session_dir.c_str(), m.frames, m.frames_with_pose, m.init_frame, m.fps,
+                r.out_dir.c_str());
+  }
+  return r.exit_code;
+}
+
+}  // namespace
+
+GAZEFLOW_COMMAND(run, "run", "track the head pose through a session -> poses.csv, summary.json",
+                 run_run);
+
+}  // namespace gazeflow::cli

@@ -1,0 +1,26 @@
+// FrameResult -> poses.csv row.
+#include "host/run/pose_row.h"
+
+namespace gazeflow {
+
+PoseRow to_pose_row(const FrameResult& r) {
+  PoseRow row;
+  row.frame = r.frame;
+  row.time_s = r.time_s;
+  row.success = r.success;
+  row.n_features = r.n_features;
+  row.n_inliers = r.n_inliers;
+  if (r.success) {
+    row.confidence = r.confidence;
+    row.yaw_deg = r.rotation.yaw_deg;
+    row.pitch_deg = r.rotation.pitch_deg;
+    row.roll_deg = r.rotation.roll_deg;
+    row.tx_mm = r.translation_mm[0];
+    row.ty_mm = r.translation_mm[1];
+    row.tz_mm = r.translation_mm[2];
+    row.reproj_px = r.reproj_px;
+  }
+  return row;
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,22 @@
+// Session directory frames for the session graph.
+#include "host/run/reader_source.h"
+
+#include <algorithm>
+
+namespace gazeflow {
+
+bool ReaderSource::next(StereoFrame* frame, Status* status) {
+  *status = Status::Ok();
+  if (max_frames_ >= 0 && produced_ >= max_frames_) return false;
+  if (!reader_.next(frame, status)) return false;
+  ++produced_;
+  return true;
+}
+
+int ReaderSource::frame_count() const {
+  const int n = reader_.frame_count();
+  if (max_frames_ < 0) return n;
+  return n < 0 ? -1 : std::min(n, max_frames_);
+}
+
+}  // namespace gazeflow

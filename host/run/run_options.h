@@ -1,0 +1,41 @@
+// Options shared by `gazeflow run` and `gazeflow batch`, parsed from option strings and
+// mapped onto the kernel set, the session graph and TrackerOptions.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/pipeline/face_tracker.h"
+#include "graph/session_graph.h"
+#include "kernels/backend.h"
+#include "kernels/status.h"
+
+namespace gazeflow {
+
+struct RunOptions {
+  Backend backend = Backend::kAuto;
+  PoseSolver pose_solver = PoseSolver::kLm;  // TrackerOptions::pose.camera.solver
+  int max_frames = -1;                       // frames per session (-1: all)
+  uint32_t seed = 1;                         // TrackerOptions::seed (RANSAC, cylinder fit)
+  int in_flight = 4;                         // SessionGraphOptions::in_flight
+  int jobs = 0;                              // sessions at once (batch -j); 0 = default
+
+  bool Check(std::string* error) const;
+};
+
+// The option names (without "--") parse_run_options reads.
+const std::vector<std::string>& run_option_names();
+
+// Fills `out` from `get(name)` (the value given for --name, or nullopt); the error names the
+// option and the bad value (a usage error).
+Status parse_run_options(const std::function<std::optional<std::string>(const std::string&)>& get,
+                         RunOptions* out);
+
+const char* pose_solver_name(PoseSolver s);
+
+TrackerOptions tracker_options(const RunOptions& o);
+SessionGraphOptions graph_options(const RunOptions& o, int sessions);
+
+}  // namespace gazeflow

@@ -1,0 +1,142 @@
+// Session directories -> SessionGraph -> poses.csv + summary.json.
+#include "host/run/session_runner.h"
+
+#include <chrono>
+#include <memory>
+
+#include "graph/session_graph.h"
+#include "graph/tracker_processor.h"
+#include "host/io/session_reader.h"
+#include "host/run/reader_source.h"
+#include "host/run/session_output.h"
+
+namespace gazeflow {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int severity(int code) {
+  switch (code) {
+    case kExitOk: return 0;
+    case kExitNoFace: return 1;
+    case kExitBadInput: return 2;
+    default: return 3;
+  }
+}
+
+// Everything one running session needs, alive until its summary is written.
+struct Running {
+  SessionReport* report = nullptr;
+  SessionReader reader;
+  std::unique_ptr<ReaderSource> source;
+  std::unique_ptr<TrackerProcessor> processor;
+  SessionOutput output;
+  int progress_id = -1;
+  Clock::time_point started, ended;
+  bool has_started = false;
+  Status end_status;
+};
+
+}  // namespace
+
+int worse_exit(int a, int b) { return severity(a) >= severity(b) ? a : b; }
+
+Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& options,
+                    KernelSet& kernels, ProgressLine* progress,
+                    std::vector<SessionReport>* reports, BatchStats* batch_stats) {
+  std::string why;
+  if (!options.Check(&why)) return Status::Error(why);
+  reports->assign(jobs.size(), SessionReport{});
+  const TrackerOptions tracker = tracker_options(options);
+
+  std::vector<std::unique_ptr<Running>> running;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    SessionReport& rep = (*reports)[i];
+    rep.session_dir = jobs[i].session_dir;
+    rep.out_dir = jobs[i].out_dir;
+    auto r = std::make_unique<Running>();
+    r->report = &rep;
+    Status s = r->reader.open(jobs[i].session_dir);
+    if (s.ok()) s = TrackerProcessor::Create(r->reader.rig(), tracker, &r->processor);
+    if (s.ok()) s = r->output.open(jobs[i].out_dir);
+    if (!s.ok()) {
+      rep.exit_code = kExitBadInput;
+      rep.message = s.message();
+      continue;
+    }
+    r->source = std::make_unique<ReaderSource>(r->reader, options.max_frames);
+    if (progress) r->progress_id = progress->add_session(r->source->frame_count());
+    running.push_back(std::move(r));
+  }
+
+  SessionGraph graph(*kernels.ncc, graph_options(options, static_cast<int>(running.size())));
+  for (auto& rp : running) {
+    Running* r = rp.get();
+    SessionSpec spec;
+    spec.source = r->source.get();
+    spec.processor = r->processor.get();
+    spec.on_start = [r] {
+      r->started = Clock::now();
+      r->has_started = true;
+    };
+    spec.on_result = [r, progress](const FrameResult& res) {
+      Status s = r->output.write(res);
+      if (progress) progress->update(r->progress_id, r->output.frames(), res.state);
+      return s;
+    };
+    spec.on_end = [r, progress](const Status& s) {
+      r->ended = Clock::now();
+      r->end_status = s;
+      if (progress) progress->session_done(r->progress_id);
+    };
+    graph.add_session(std::move(spec));
+  }
+  if (progress) progress->start();
+  const Status graph_status = graph.run();
+  if (progress) progress->finish();
+  if (batch_stats) *batch_stats = graph.batch_stats();
+
+  for (auto& rp : running) {
+    Running& r = *rp;
+    r.processor->tracker().release(*kernels.ncc);
+    SessionReport& rep = *r.report;
+    const TrackerStats& st = r.processor->tracker().stats();
+    RunSummary& sum = rep.summary;
+    sum.session = rep.session_dir;
+    sum.init_frame = st.init_frame;
+    sum.frames = r.output.frames();
+    sum.frames_with_pose = r.output.frames_with_pose();
+    sum.success_rate_after_init = r.output.success_rate_after_init();
+    sum.models_built = st.models_built;
+    sum.losses = st.losses;
+    sum.reacquired = st.reacquired;
+    sum.backend = std::string(backend_name(kernels.backend));
+    sum.device = kernels.device;
+    sum.pose_solver = pose_solver_name(options.pose_solver);
+    sum.seed = options.seed;
+    sum.in_flight = options.in_flight;
+    sum.wall_s = r.has_started ? std::chrono::duration<double>(r.ended - r.started).count() : 0;
+    sum.fps = sum.wall_s > 0 ? sum.frames / sum.wall_s : 0;
+    if (!graph_status.ok() && r.end_status.ok()) r.end_status = graph_status;
+    if (!r.end_status.ok()) sum.error = r.end_status.message();
+
+    if (!sum.error.empty()) {
+      rep.exit_code = kExitBadInput;
+      rep.message = sum.error;
+    } else if (sum.init_frame < 0) {
+      rep.exit_code = kExitNoFace;
+      rep.message = rep.session_dir + ": no face found in " + std::to_string(sum.frames) +
+                    " frames (init_frame -1)";
+    }
+    if (Status s = write_summary(r.output.summary_path(), sum); !s.ok()) {
+      rep.exit_code = kExitBadInput;
+      rep.message = s.message();
+    } else {
+      rep.summary_written = true;
+    }
+  }
+  return graph_status;
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,50 @@
+// Runs session directories through one SessionGraph (the `run` and `batch` commands): opens
+// each session, writes OUT/poses.csv row by row and OUT/summary.json at its end, and says
+// per session how it ended (exit code and one-line message).
+//
+//   KernelSet kernels;  make_kernel_set({options.backend}, &kernels);
+//   std::vector<SessionReport> reports;
+//   Status s = run_sessions({{"sessions/a", "out/a"}}, options, kernels, &progress, &reports, &stats);
+#pragma once
+#include <string>
+#include <vector>
+
+#include "graph/kernel_batcher.h"
+#include "host/run/progress_line.h"
+#include "host/run/run_options.h"
+#include "host/run/summary.h"
+#include "kernels/kernel_set.h"
+#include "kernels/status.h"
+
+namespace gazeflow {
+
+// Exit codes of `gazeflow run` (and per session of `gazeflow batch`); docs/graph.md.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 1;  // unreadable session / rig.yml, read or write error
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitNoFace = 3;    // the session ended without ever finding a face
+
+// The worse of two exit codes: bad input (1) > no face (3) > ok (0); usage (2) above all.
+int worse_exit(int a, int b);
+
+struct SessionJob {
+  std::string session_dir;
+  std::string out_dir;
+};
+
+struct SessionReport {
+  std::string session_dir, out_dir;
+  int exit_code = kExitOk;
+  std::string message;     // one line when exit_code != 0
+  bool summary_written = false;
+  RunSummary summary;      // what summary.json holds (when the session ran)
+};
+
+// Opens every session (a session that cannot be opened gets exit code 1 and does not run),
+// runs the others together in one graph (options.jobs at a time), then writes each one's
+// summary.json. An error only when the graph itself failed.
+Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& options,
+                    KernelSet& kernels, ProgressLine* progress,
+                    std::vector<SessionReport>* reports, BatchStats* batch_stats = nullptr);
+
+}  // namespace gazeflow

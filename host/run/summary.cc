@@ -1,0 +1,36 @@
+// summary.json writer.
+#include "host/run/summary.h"
+
+#include "host/io/atomic_file.h"
+#include "host/io/json.h"
+
+namespace gazeflow {
+
+std::string summary_json(const RunSummary& s) {
+  json::JsonWriter w;
+  w.begin_object();
+  w.key("session").value(s.session);
+  w.key("init_frame").value(s.init_frame);
+  w.key("frames").value(s.frames);
+  w.key("frames_with_pose").value(s.frames_with_pose);
+  w.key("success_rate_after_init").value(s.success_rate_after_init);
+  w.key("models_built").value(s.models_built);
+  w.key("losses").value(s.losses);
+  w.key("reacquired").value(s.reacquired);
+  w.key("backend").value(s.backend);
+  w.key("device").value(s.device);
+  w.key("pose_solver").value(s.pose_solver);
+  w.key("seed").value(static_cast<int64_t>(s.seed));
+  w.key("in_flight").value(s.in_flight);
+  w.key("wall_s").value(s.wall_s);
+  w.key("fps").value(s.fps);
+  if (!s.error.empty()) w.key("error").value(s.error);
+  w.end_object();
+  return w.str();
+}
+
+Status write_summary(const std::string& path, const RunSummary& s) {
+  return write_file_atomic(path, summary_json(s));
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,32 @@
+// summary.json of a processed session (FORMATS.md "Outputs"): init_frame, frame counts,
+// tracker statistics, backend and timings.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "kernels/status.h"
+
+namespace gazeflow {
+
+struct RunSummary {
+  std::string session;       // the input session directory
+  int init_frame = -1;       // frame of the first model creation; -1: no face was ever found
+  int frames = 0;            // rows written to poses.csv
+  int frames_with_pose = 0;  // rows with success = 1
+  // Rows with a pose among the rows from init_frame on (NaN -> null when init_frame = -1).
+  double success_rate_after_init = std::nan("");
+  int models_built = 0, losses = 0, reacquired = 0;
+  std::string backend, device, pose_solver;
+  uint32_t seed = 1;
+  int in_flight = 0;
+  double wall_s = 0;  // first frame read to last row written
+  double fps = 0;     // frames / wall_s
+  std::string error;  // why the session stopped early; empty when it did not
+};
+
+std::string summary_json(const RunSummary& s);
+// Writes summary_json(s) to `path` atomically.
+Status write_summary(const std::string& path, const RunSummary& s);
+
+}  // namespace gazeflow

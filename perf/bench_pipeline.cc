@@ -1,0 +1,326 @@
+// End-to-end pipeline throughput on a simulated 1392x1040 `driving` session (rendered into a
+// temp dir at start): decoding alone (SessionReader), one session through the session graph
+// with the CPU and the Vulkan kernels (decoding included), 4 sessions in one graph vs 1
+// (aggregate throughput), tracking alone on frames decoded beforehand, and peak RSS per
+// session. Summary to perf/results/pipeline.json.
+//
+// Environment: GAZEFLOW_BENCH_FRAMES (default 60), GAZEFLOW_BENCH_SESSION (an existing
+// session dir instead of rendering), GAZEFLOW_BENCH_JSON (output path),
+// GAZEFLOW_BENCH_SOFTWARE_VULKAN=1 (measure Vulkan on lavapipe too).
+#include <benchmark/benchmark.h>
+
+#include <malloc.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <thread>
+
+#include "graph/session_graph.h"
+#include "graph/tracker_processor.h"
+#include "host/io/atomic_file.h"
+#include "host/io/json.h"
+#include "host/io/session_reader.h"
+#include "host/run/session_runner.h"
+#include "host/sim/simulator.h"
+#include "kernels/kernel_set.h"
+
+namespace gazeflow {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct Measure {
+  bool ok = false;
+  std::string device;
+  int sessions = 0;
+  int frames = 0;  // over all sessions
+  double wall_s = 0;
+  double fps = 0;  // frames / wall_s (aggregate)
+  double rss_mb_per_session = 0;
+  BatchStats batch;
+};
+std::map<std::string, Measure> g_results;
+fs::path g_tmp;
+std::string g_session;
+int g_frames = 0;
+
+int env_int(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atoi(v) : fallback;
+}
+
+// VmRSS / VmHWM of this process in MiB.
+double proc_status_mb(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key + ":", 0) == 0) return std::atof(line.c_str() + key.size() + 1) / 1024.0;
+  return 0;
+}
+// Returns freed heap to the system (else a measurement reuses pages an earlier one freed and
+// its peak looks smaller), then resets VmHWM to the current RSS (Linux >= 4.0).
+void reset_peak_rss() {
+  malloc_trim(0);
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
+
+const std::string& session_dir() {
+  if (g_session.empty()) {
+    if (const char* s = std::getenv("GAZEFLOW_BENCH_SESSION"); s && *s) {
+      g_session = s;
+    } else {
+      SimOptions o;
+      o.scenario = "driving";
+      o.seconds = (env_int("GAZEFLOW_BENCH_FRAMES", 60) + 0.5) / o.fps;
+      g_session = (g_tmp / "driving").string();
+      std::fprintf(stderr, "rendering %s (%.1f s of driving at 1392x1040)...\n", g_session.c_str(),
+                   o.seconds);
+      if (Status s = render_session(o, g_session); !s.ok()) {
+        std::fprintf(stderr, "bench_pipeline: %s\n", s.message().c_str());
+        std::exit(1);
+      }
+    }
+    SessionReader r;
+    if (Status s = r.open(g_session); !s.ok()) {
+      std::fprintf(stderr, "bench_pipeline: %s\n", s.message().c_str());
+      std::exit(1);
+    }
+    g_frames = r.frame_count();
+  }
+  return g_session;
+}
+
+void bench_decode(benchmark::State& state) {
+  const std::string& dir = session_dir();
+  Measure m;
+  for (auto _ : state) {
+    SessionReader r;
+    if (Status s = r.open(dir); !s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+    const auto t0 = Clock::now();
+    StereoFrame f;
+    Status s;
+    int n = 0;
+    while (r.next(&f, &s)) ++n;
+    m.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    m.frames = n;
+  }
+  m.ok = true;
+  m.sessions = 1;
+  m.fps = m.frames / m.wall_s;
+  state.counters["stereo_fps"] = m.fps;
+  g_results["decode"] = m;
+}
+
+// Frames decoded beforehand: what the graph and the tracker cost without decoding.
+class MemorySource final : public FrameSource {
+ public:
+  explicit MemorySource(const std::vector<StereoFrame>& frames) : frames_(frames) {}
+  bool next(StereoFrame* frame, Status* status) override {
+    *status = Status::Ok();
+    if (next_ >= frames_.size()) return false;
+    *frame = frames_[next_++];
+    return true;
+  }
+  int frame_count() const override { return static_cast<int>(frames_.size()); }
+
+ private:
+  const std::vector<StereoFrame>& frames_;
+  size_t next_ = 0;
+};
+
+void bench_tracking_only(benchmark::State& state) {
+  const std::string& dir = session_dir();
+  SessionReader reader;
+  if (Status s = reader.open(dir); !s.ok()) {
+    state.SkipWithError(s.message().c_str());
+    return;
+  }
+  std::vector<StereoFrame> frames;
+  StereoFrame f;
+  Status st;
+  while (reader.next(&f, &st)) frames.push_back(f);
+  KernelSet kernels;
+  if (Status s = make_kernel_set({Backend::kCpu, false}, &kernels); !s.ok()) {
+    state.SkipWithError(s.message().c_str());
+    return;
+  }
+  Measure m;
+  m.device = kernels.device;
+  m.sessions = 1;
+  for (auto _ : state) {
+    std::unique_ptr<TrackerProcessor> tracker;
+    if (Status s = TrackerProcessor::Create(reader.rig(), tracker_options(RunOptions{}), &tracker);
+        !s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+    MemorySource source(frames);
+    SessionGraph graph(*kernels.ncc, {});
+    SessionSpec spec;
+    spec.source = &source;
+    spec.processor = tracker.get();
+    int n = 0;
+    spec.on_result = [&n](const FrameResult&) {
+      ++n;
+      return Status::Ok();
+    };
+    graph.add_session(std::move(spec));
+    const auto t0 = Clock::now();
+    const Status s = graph.run();
+    m.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    tracker->tracker().release(*kernels.ncc);
+    if (!s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+    m.frames = n;
+    m.batch = graph.batch_stats();
+  }
+  m.ok = true;
+  m.fps = m.frames / m.wall_s;
+  state.counters["stereo_fps"] = m.fps;
+  g_results["tracking_only"] = m;
+}
+
+void bench_pipeline(benchmark::State& state, Backend backend, int sessions) {
+  const std::string& dir = session_dir();
+  KernelSet kernels;
+  // Vulkan means a hardware GPU (what `auto` picks); a software rasteriser (lavapipe) only
+  // with GAZEFLOW_BENCH_SOFTWARE_VULKAN=1: it is far slower than the CPU backend.
+  const bool software_ok = env_int("GAZEFLOW_BENCH_SOFTWARE_VULKAN", 0) != 0;
+  const Backend asked = backend == Backend::kVulkan && !software_ok ? Backend::kAuto : backend;
+  if (Status s = make_kernel_set({asked, false}, &kernels); !s.ok()) {
+    state.SkipWithError(s.message().c_str());
+    return;
+  }
+  if (kernels.backend != backend) {
+    state.SkipWithError(("no hardware Vulkan GPU: " + kernels.log).c_str());
+    return;
+  }
+  const std::string name = std::string(backend_name(backend)) + "_" + std::to_string(sessions);
+  Measure m;
+  m.device = kernels.device;
+  m.sessions = sessions;
+  for (auto _ : state) {
+    std::vector<SessionJob> jobs;
+    for (int i = 0; i < sessions; ++i)
+      jobs.push_back({dir, (g_tmp / ("out_" + name + "_" + std::to_string(i))).string()});
+    RunOptions o;
+    o.backend = backend;
+    o.jobs = sessions;
+    std::vector<SessionReport> reports;
+    reset_peak_rss();
+    const double base_mb = proc_status_mb("VmRSS");
+    const auto t0 = Clock::now();
+    const Status s = run_sessions(jobs, o, kernels, nullptr, &reports, &m.batch);
+    m.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    m.rss_mb_per_session = (proc_status_mb("VmHWM") - base_mb) / sessions;
+    if (!s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+    m.frames = 0;
+    for (const auto& r : reports) {
+      if (r.exit_code != kExitOk) {
+        state.SkipWithError(r.message.c_str());
+        return;
+      }
+      m.frames += r.summary.frames;
+    }
+  }
+  m.ok = true;
+  m.fps = m.frames / m.wall_s;
+  state.counters["stereo_fps_aggregate"] = m.fps;
+  state.counters["stereo_fps_per_session"] = m.fps / sessions;
+  state.counters["peak_rss_mb_per_session"] = m.rss_mb_per_session;
+  state.counters["kernel_dispatches"] = static_cast<double>(m.batch.dispatches);
+  state.counters["kernel_requests"] = static_cast<double>(m.batch.requests);
+  g_results[name] = m;
+}
+
+void write_measure(json::JsonWriter& w, const char* key, const std::string& name) {
+  w.key(key);
+  auto it = g_results.find(name);
+  if (it == g_results.end() || !it->second.ok) {
+    w.null();
+    return;
+  }
+  const Measure& m = it->second;
+  w.begin_object();
+  if (!m.device.empty()) w.key("device").value(m.device);
+  w.key("sessions").value(m.sessions);
+  w.key("frames").value(m.frames);
+  w.key("wall_s").value(m.wall_s);
+  w.key("stereo_fps_aggregate").value(m.fps);
+  w.key("stereo_fps_per_session").value(m.fps / m.sessions);
+  if (name != "decode" && name != "tracking_only") {
+    w.key("peak_rss_mb_per_session").value(m.rss_mb_per_session);
+    w.key("kernel_requests").value(m.batch.requests);
+    w.key("kernel_dispatches").value(m.batch.dispatches);
+    w.key("max_requests_per_dispatch").value(m.batch.max_requests);
+  }
+  w.end_object();
+}
+
+double ratio(const std::string& a, const std::string& b) {
+  auto x = g_results.find(a), y = g_results.find(b);
+  if (x == g_results.end() || y == g_results.end() || !x->second.ok || !y->second.ok) return std::nan("");
+  return x->second.fps / y->second.fps;
+}
+
+}  // namespace
+}  // namespace gazeflow
+
+int main(int argc, char** argv) {
+  using namespace gazeflow;
+  g_tmp = fs::temp_directory_path() / ("gazeflow_bench_pipeline_" + std::to_string(::getpid()));
+  fs::create_directories(g_tmp);
+  benchmark::RegisterBenchmark("pipeline/decode_only", bench_decode)
+      ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RegisterBenchmark("pipeline/cpu/tracking_only_predecoded", bench_tracking_only)
+      ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  for (Backend b : {Backend::kCpu, Backend::kVulkan})
+    for (int n : {1, 4})
+      benchmark::RegisterBenchmark(
+          ("pipeline/" + std::string(backend_name(b)) + "/sessions:" + std::to_string(n)).c_str(),
+          bench_pipeline, b, n)
+          ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+
+  json::JsonWriter w;
+  w.begin_object();
+  w.key("session").begin_object();
+  w.key("scenario").value("driving").key("width").value(1392).key("height").value(1040);
+  w.key("frames").value(g_frames).end_object();
+  w.key("hardware_threads").value(static_cast<int>(std::thread::hardware_concurrency()));
+  write_measure(w, "decode_only", "decode");
+  write_measure(w, "cpu_tracking_only_predecoded", "tracking_only");
+  write_measure(w, "cpu_1_session", "cpu_1");
+  write_measure(w, "cpu_4_sessions", "cpu_4");
+  write_measure(w, "vulkan_1_session", "vulkan_1");
+  write_measure(w, "vulkan_4_sessions", "vulkan_4");
+  w.key("batch4_vs_1_aggregate_ratio_cpu").value(ratio("cpu_4", "cpu_1"));
+  w.key("batch4_vs_1_aggregate_ratio_vulkan").value(ratio("vulkan_4", "vulkan_1"));
+  w.key("vulkan_vs_cpu_1_session").value(ratio("vulkan_1", "cpu_1"));
+  w.end_object();
+  std::printf("%s", w.str().c_str());
+  const char* out = std::getenv("GAZEFLOW_BENCH_JSON");
+  const std::string path = out ? out : std::string(GAZEFLOW_SOURCE_DIR) + "/perf/results/pipeline.json";
+  if (Status s = write_file_atomic(path, w.str()); !s.ok())
+    std::fprintf(stderr, "bench_pipeline: %s\n", s.message().c_str());
+  else
+    std::printf("wrote %s\n", path.c_str());
+  std::error_code ec;
+  fs::remove_all(g_tmp, ec);
+  return 0;
+}

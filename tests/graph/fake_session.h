@@ -1,0 +1,179 @@
+// Test doubles for the session graph: synthetic stereo frames, in-memory and failing frame
+// sources, a stateful fake tracker driving the real CPU NCC kernel, and a counting kernel.
+#pragma once
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "graph/frame_processor.h"
+#include "graph/frame_source.h"
+#include "kernels/ncc.h"
+
+namespace gazeflow::testing {
+
+// A smooth random scene, shifted by frame so that the tracked point moves.
+inline StereoFrame make_frame(uint32_t session_seed, int index, int w = 160, int h = 120) {
+  cv::Mat base(h + 32, w + 32, CV_8UC1);
+  cv::RNG rng(session_seed);
+  rng.fill(base, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(base, base, cv::Size(0, 0), 2.0);
+  cv::normalize(base, base, 0, 255, cv::NORM_MINMAX);
+  StereoFrame f;
+  f.index = index;
+  f.time_s = index / 30.0;
+  const int dx = (index * 3) % 17, dy = (index * 5) % 13;
+  f.right = base(cv::Rect(dx, dy, w, h)).clone();
+  f.left = base(cv::Rect(16 - dx / 2, 8 + dy / 2, w, h)).clone();
+  return f;
+}
+
+// `count` synthetic frames; a read error at `fail_at` (< 0: never).
+class MemorySource final : public FrameSource {
+ public:
+  MemorySource(uint32_t seed, int count, int fail_at = -1)
+      : seed_(seed), count_(count), fail_at_(fail_at) {}
+  bool next(StereoFrame* frame, Status* status) override {
+    *status = Status::Ok();
+    if (next_ == fail_at_) {
+      *status = Status::Error("session" + std::to_string(seed_) + "/right/" +
+                              std::to_string(next_) + ".png: unreadable image");
+      return false;
+    }
+    if (next_ >= count_) return false;
+    *frame = make_frame(seed_, next_++);
+    ++reads;
+    return true;
+  }
+  int frame_count() const override { return count_; }
+  std::atomic<int> reads{0};
+
+ private:
+  uint32_t seed_;
+  int count_, fail_at_, next_ = 0;
+};
+
+// A stateful tracker double: the first frame cuts a texture from the right image; each frame
+// searches it in both images around the previous frame's peak, so a frame seen out of order,
+// twice or with another frame's results changes every later result. Checks the graph's
+// contract (frame order, prepare(n+1) after finish(n), never concurrent).
+class FakeProcessor final : public FrameProcessor {
+ public:
+  struct Options {
+    int throw_in_finish_at = -1;  // frame index whose finish throws
+    int bad_job_at = -1;          // frame index that asks for a texture the kernel lacks
+    int ready_every = 0;          // every k-th frame needs no kernel work (has_ready)
+    int finish_sleep_us = 0;
+  };
+  FakeProcessor() = default;
+  explicit FakeProcessor(Options o) : o_(o) {}
+
+  void prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* req) override {
+    enter();
+    if (frame.index != expected_ || awaiting_finish_) ++violations;
+    awaiting_finish_ = true;
+    *req = TrackRequest{};
+    if (texture_ < 0) {
+      NccTexture t{frame.right(cv::Rect(center_.x - 12, center_.y - 12, 25, 25)).clone(), {11, 25}};
+      if (!kernel.add_texture(t, &texture_).ok()) ++violations;
+    }
+    if (o_.ready_every > 0 && frame.index % o_.ready_every == o_.ready_every - 1) {
+      req->has_ready = true;
+      req->ready.frame = frame.index;
+      req->ready.state = TrackerState::kSearching;
+    } else {
+      const cv::Rect win(center_.x - 8, center_.y - 8, 17, 17);
+      const int tex = frame.index == o_.bad_job_at ? 987654 : texture_;
+      req->jobs.push_back({0, tex, win});
+      req->jobs.push_back({1, tex, win + cv::Point(-4, 2)});
+    }
+    leave();
+  }
+
+  FrameResult finish(const StereoFrame& frame, const TrackRequest& req,
+                     std::span<const NccResult> results) override {
+    enter();
+    if (frame.index != expected_ || !awaiting_finish_) ++violations;
+    awaiting_finish_ = false;
+    ++expected_;
+    if (o_.finish_sleep_us) std::this_thread::sleep_for(std::chrono::microseconds(o_.finish_sleep_us));
+    leave();
+    if (frame.index == o_.throw_in_finish_at) throw std::runtime_error("fake tracker failure");
+    FrameResult r;
+    r.frame = frame.index;
+    r.time_s = frame.time_s;
+    if (req.has_ready) return req.ready;
+    if (results.size() != req.jobs.size()) ++violations;
+    r.success = results.size() == 2 && results[0].valid && results[1].valid;
+    if (r.success) {
+      // Move the search centre to the right-image peak, clamped inside the image.
+      center_.x = std::clamp(results[0].peak.x, 30, frame.right.cols - 31);
+      center_.y = std::clamp(results[0].peak.y, 30, frame.right.rows - 31);
+      r.rotation.yaw_deg = results[0].score + 10 * hash_;
+      r.rotation.pitch_deg = results[1].score;
+      r.translation_mm = {results[0].subpixel.x, results[0].subpixel.y, results[1].subpixel.x};
+      r.n_inliers = results[1].peak.y;
+      r.state = TrackerState::kTracking;
+    }
+    hash_ = std::fmod(hash_ * 1.618 + r.rotation.yaw_deg, 7.0);
+    r.model_created = frame.index == 0;
+    return r;
+  }
+
+  void release(NccKernel& kernel) {
+    if (texture_ >= 0) kernel.remove_texture(texture_);
+    texture_ = -1;
+  }
+
+  std::atomic<int> violations{0};
+
+ private:
+  void enter() {
+    if (busy_.exchange(true)) ++violations;  // two calls at once on one tracker
+  }
+  void leave() { busy_ = false; }
+
+  Options o_;
+  std::atomic<bool> busy_{false};
+  int expected_ = 0;
+  bool awaiting_finish_ = false;
+  int texture_ = -1;
+  cv::Point center_{80, 60};
+  double hash_ = 0;
+};
+
+// Forwards to another kernel, counts run() calls and optionally sleeps in each (so that
+// several sessions' requests pile up behind it).
+class CountingKernel final : public NccKernel {
+ public:
+  explicit CountingKernel(NccKernel& inner, int sleep_us = 0) : inner_(inner), sleep_us_(sleep_us) {}
+  const char* name() const override { return inner_.name(); }
+  Status add_texture(const NccTexture& t, int* id) override { return inner_.add_texture(t, id); }
+  Status update_texture(int id, const cv::Mat& p) override { return inner_.update_texture(id, p); }
+  Status remove_texture(int id) override { return inner_.remove_texture(id); }
+  Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+             std::span<NccResult> results, const NccRunOptions& options = {},
+             NccMaps* maps = nullptr) override {
+    if (in_run_.exchange(true)) ++overlapping_runs;
+    ++runs;
+    if (sleep_us_) std::this_thread::sleep_for(std::chrono::microseconds(sleep_us_));
+    Status s = inner_.run(images, jobs, results, options, maps);
+    in_run_ = false;
+    return s;
+  }
+  std::atomic<int> runs{0}, overlapping_runs{0};
+
+ private:
+  NccKernel& inner_;
+  int sleep_us_;
+  std::atomic<bool> in_run_{false};
+};
+
+}  // namespace gazeflow::testing

@@ -1,0 +1,273 @@
+// `gazeflow run` / `gazeflow batch` end to end on a short simulated session (45 frames of
+// `driving`), and their handling of bad input: exit codes and one-line errors naming files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "host/io/json.h"
+#include "host/io/poses_csv.h"
+#include "host/sim/simulator.h"
+
+namespace gazeflow {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr int kFrames = 45;  // the shortest simulated session: 1.5 s at 30 fps
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+class RunCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("gazeflow_run_cmd_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    session_ = rendered_session();
+    ASSERT_FALSE(session_.empty());
+  }
+
+  // ctest runs each test in its own process: the rendered session is cached in /tmp for the
+  // current gazeflow binary (which contains the simulator), rendered once and published
+  // with an atomic rename so that concurrent test processes never see half a session.
+  static std::string rendered_session() {
+    const fs::path tmp = fs::temp_directory_path();
+    const std::string name = "drive" + std::to_string(kFrames) + "_" + std::to_string(::getuid());
+    const std::string prefix = "gazeflow_test_cache_" + name + "_";
+    const std::string stamp =
+        std::to_string(fs::last_write_time(GAZEFLOW_BINARY).time_since_epoch().count());
+    const fs::path cache = tmp / (prefix + stamp);
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(tmp, ec))  // caches of older binaries
+      if (e.path().filename().string().rfind(prefix, 0) == 0 && e.path() != cache)
+        fs::remove_all(e.path(), ec);
+    if (!fs::exists(cache / "drive" / "truth.csv")) {
+      const fs::path part = tmp / ("gazeflow_test_part_" + name + "_" + std::to_string(::getpid()));
+      SimOptions o;
+      o.scenario = "driving";
+      o.seconds = (kFrames + 0.5) / o.fps;
+      o.seed = 5;
+      const Status s = render_session(o, (part / "drive").string());
+      EXPECT_TRUE(s.ok()) << s.message();
+      if (!s.ok()) return "";
+      fs::rename(part, cache, ec);  // fails when another process published first: fine
+      fs::remove_all(part, ec);
+    }
+    return (cache / "drive").string();
+  }
+
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+
+  static Result gazeflow(const std::string& args) {
+    static int n = 0;
+    const fs::path out = root_ / ("stdout" + std::to_string(n)), err = root_ / ("stderr" + std::to_string(n));
+    ++n;
+    const std::string cmd = std::string(GAZEFLOW_BINARY) + " " + args + " >" + out.string() +
+                            " 2>" + err.string() + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+
+  // A session of the first `frames` rendered frames (left has `left_frames`; -1 = same).
+  static std::string partial_session(const std::string& name, int frames, int left_frames = -1,
+                                     bool with_rig = true) {
+    const fs::path d = root_ / name;
+    fs::create_directories(d / "right");
+    fs::create_directories(d / "left");
+    if (with_rig) fs::copy_file(fs::path(session_) / "rig.yml", d / "rig.yml");
+    for (int i = 0; i < frames; ++i) {
+      char file[32];
+      std::snprintf(file, sizeof file, "%06d.png", i);
+      fs::copy_file(fs::path(session_) / "right" / file, d / "right" / file);
+      if (left_frames < 0 || i < left_frames)
+        fs::copy_file(fs::path(session_) / "left" / file, d / "left" / file);
+    }
+    return d.string();
+  }
+
+  static json::Value summary(const fs::path& out) {
+    json::Value v;
+    const Status s = json::parse_file((out / "summary.json").string(), &v);
+    EXPECT_TRUE(s.ok()) << s.message();
+    return v;
+  }
+
+  static fs::path root_;
+  static std::string session_;
+};
+fs::path RunCommand::root_;
+std::string RunCommand::session_;
+
+TEST_F(RunCommand, WritesOneRowPerFrameAndSummary) {
+  const fs::path out = root_ / "out_run";
+  const Result r = gazeflow("run " + session_ + " -o " + out.string() + " --backend cpu");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("gazeflow: "), std::string::npos) << "backend log line missing";
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "progress line on a non-terminal";
+
+  const std::string csv = slurp(out / "poses.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), kPosesHeader);
+  EXPECT_EQ(count_lines(csv), kFrames + 1);
+  std::vector<PoseRow> rows;
+  ASSERT_TRUE(read_poses_csv((out / "poses.csv").string(), &rows).ok());
+  ASSERT_EQ(rows.size(), static_cast<size_t>(kFrames));
+  int with_pose = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    EXPECT_EQ(rows[i].frame, i);
+    with_pose += rows[i].success;
+  }
+
+  const json::Value s = summary(out);
+  ASSERT_TRUE(s.find("init_frame") && s.find("init_frame")->is_number());
+  EXPECT_GE(s.find("init_frame")->number, 0);
+  EXPECT_EQ(s.find("frames")->number, kFrames);
+  EXPECT_EQ(s.find("frames_with_pose")->number, with_pose);
+  EXPECT_GT(with_pose, kFrames / 2) << "the tracker lost the simulated face";
+  EXPECT_GE(s.find("models_built")->number, 1);
+  EXPECT_EQ(s.find("backend")->string, "cpu");
+  EXPECT_EQ(s.find("pose_solver")->string, "lm");
+  EXPECT_GT(s.find("fps")->number, 0);
+  EXPECT_EQ(s.find("error"), nullptr);
+  for (const char* k : {"success_rate_after_init", "losses", "reacquired", "device", "wall_s"})
+    EXPECT_NE(s.find(k), nullptr) << k;
+}
+
+TEST_F(RunCommand, BatchMatchesRunAndDedupesNames) {
+  const fs::path solo = root_ / "out_solo", batch = root_ / "out_batch";
+  ASSERT_EQ(gazeflow("run " + session_ + " -o " + solo.string() + " --backend cpu --max-frames 24").code, 0);
+  const Result r = gazeflow("batch " + session_ + " " + session_ + "/ -o " + batch.string() +
+                            " --backend cpu --max-frames 24 -j 2 --in-flight 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // One graph, two sessions: identical inputs give byte-identical outputs, equal to the
+  // session run alone (batching never changes a result).
+  const std::string expected = slurp(solo / "poses.csv");
+  EXPECT_EQ(count_lines(expected), 25);
+  EXPECT_EQ(slurp(batch / "drive" / "poses.csv"), expected);
+  EXPECT_EQ(slurp(batch / "drive-2" / "poses.csv"), expected);
+  EXPECT_EQ(summary(batch / "drive-2").find("init_frame")->number,
+            summary(solo).find("init_frame")->number);
+  EXPECT_NE(r.out.find("drive-2"), std::string::npos) << r.out;
+  EXPECT_EQ(count_lines(r.out), 3) << r.out;  // header + one line per session
+}
+
+TEST_F(RunCommand, MissingSessionDirectory) {
+  const std::string missing = (root_ / "no_such_session").string();
+  const Result r = gazeflow("run " + missing + " -o " + (root_ / "o1").string() + " --backend cpu");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 2) << r.err;  // the backend log line + one error line
+}
+
+TEST_F(RunCommand, MissingRig) {
+  const std::string d = partial_session("norig", 2, -1, false);
+  const Result r = gazeflow("run " + d + " -o " + (root_ / "o2").string() + " --backend cpu");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(d + "/rig.yml"), std::string::npos) << r.err;
+}
+
+TEST_F(RunCommand, LeftRightFrameCountMismatch) {
+  const std::string d = partial_session("mismatch", 3, 2);
+  const Result r = gazeflow("run " + d + " -o " + (root_ / "o3").string() + " --backend cpu");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(d), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("3 frames"), std::string::npos) << r.err;
+}
+
+TEST_F(RunCommand, UnwritableOutput) {
+  std::ofstream(root_ / "a_file") << "not a directory";
+  const std::string out = (root_ / "a_file" / "out").string();
+  const Result r = gazeflow("run " + session_ + " -o " + out + " --backend cpu");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(out), std::string::npos) << r.err;
+}
+
+TEST_F(RunCommand, ReadErrorKeepsEarlierRows) {
+  const std::string d = partial_session("corrupt", 6);
+  const std::string bad = d + "/right/000003.png";
+  std::ofstream(bad, std::ios::trunc) << "this is not a png";
+  const fs::path out = root_ / "o4";
+  const Result r = gazeflow("run " + d + " -o " + out.string() + " --backend cpu");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(slurp(out / "poses.csv")), 1 + 3);
+  const json::Value s = summary(out);
+  ASSERT_NE(s.find("error"), nullptr);
+  EXPECT_NE(s.find("error")->string.find(bad), std::string::npos);
+  EXPECT_EQ(s.find("frames")->number, 3);
+}
+
+TEST_F(RunCommand, NoFaceExitsThree) {
+  const fs::path d = root_ / "blank";
+  fs::create_directories(d / "right");
+  fs::create_directories(d / "left");
+  fs::copy_file(fs::path(session_) / "rig.yml", d / "rig.yml");
+  const cv::Mat first = cv::imread(session_ + "/right/000000.png", cv::IMREAD_GRAYSCALE);
+  const cv::Mat grey(first.size(), CV_8UC1, cv::Scalar(90));
+  for (int i = 0; i < 4; ++i) {
+    char file[32];
+    std::snprintf(file, sizeof file, "%06d.png", i);
+    cv::imwrite((d / "right" / file).string(), grey);
+    cv::imwrite((d / "left" / file).string(), grey);
+  }
+  const fs::path out = root_ / "o5";
+  const Result r = gazeflow("run " + d.string() + " -o " + out.string() + " --backend cpu");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("no face"), std::string::npos) << r.err;
+  const json::Value s = summary(out);
+  EXPECT_EQ(s.find("init_frame")->number, -1);
+  EXPECT_EQ(s.find("frames")->number, 4);
+  EXPECT_EQ(count_lines(slurp(out / "poses.csv")), 5);
+}
+
+TEST_F(RunCommand, BatchExitIsTheWorstSession) {
+  const fs::path out = root_ / "o6";
+  const std::string missing = (root_ / "gone").string();
+  const Result r = gazeflow("batch " + missing + " " + session_ + " -o " + out.string() +
+                            " --backend cpu --max-frames 5");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(count_lines(slurp(out / "drive" / "poses.csv")), 6);
+  EXPECT_FALSE(fs::exists(out / "gone"));
+  EXPECT_NE(r.out.find(missing), std::string::npos) << r.out;  // the table says why
+}
+
+TEST_F(RunCommand, UsageErrors) {
+  EXPECT_EQ(gazeflow("run " + session_).code, 2);  // no -o
+  EXPECT_EQ(gazeflow("run -o x").code, 2);         // no session
+  EXPECT_EQ(gazeflow("run " + session_ + " -o x --frobnicate 1").code, 2);
+  EXPECT_EQ(gazeflow("run " + session_ + " -o x --backend gpu").code, 2);
+  EXPECT_EQ(gazeflow("run " + session_ + " -o x --pose epnp").code, 2);
+  EXPECT_EQ(gazeflow("batch -o x").code, 2);
+  EXPECT_EQ(gazeflow("batch " + session_ + " -o x -j 0").code, 2);
+  const Result help = gazeflow("run --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("exit codes"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gazeflow
