@@ -44,6 +44,8 @@ std::optional<FaceBoxes> FaceDetector::detect_stereo(const cv::Mat& right, const
   auto l = detect(left);
   if (!l) return std::nullopt;
   FaceBoxes b;
+  b.right_detected = *r;
+  b.left_detected = *l;
   b.right = cv::Rect(r->x - widen_px, r->y, r->width + widen_px, r->height) &
             cv::Rect(0, 0, right.cols, right.rows);
   b.left = cv::Rect(l->x, l->y, l->width + widen_px, l->height) & cv::Rect(0, 0, left.cols, left.rows);

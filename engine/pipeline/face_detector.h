@@ -14,6 +14,8 @@ namespace gazeflow {
 struct FaceBoxes {
   cv::Rect right;  // widened to the left (the face's side the right camera sees less of)
   cv::Rect left;   // widened to the right
+  cv::Rect right_detected;  // the detections themselves
+  cv::Rect left_detected;
 };
 
 class FaceDetector {

@@ -53,6 +53,7 @@ bool FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel) {
   FaceModel m;
   stats_.last_init = initialise_model(rig_, options_, *detector_, frame, kernel, rng_, &m);
   if (stats_.last_init != InitOutcome::kOk) return false;
+  if (has_model_) release(kernel);  // the new model replaces the old one
   // One atlas slot per texture and camera: each camera gets the texture warped to its view.
   slots_.assign(m.features.size(), {});
   for (size_t i = 0; i < m.features.size(); ++i) {
@@ -74,14 +75,6 @@ bool FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel) {
   state_ = TrackerState::kTracking;
   lost_frames_ = 0;
   return true;
-}
-
-void FaceTracker::drop_model(NccKernel& kernel) {
-  release(kernel);
-  model_ = FaceModel{};
-  has_model_ = false;
-  history_.clear();
-  state_ = TrackerState::kSearching;
 }
 
 void FaceTracker::release(NccKernel& kernel) {
@@ -155,12 +148,16 @@ void FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, Trac
 
 void FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* req) {
   *req = TrackRequest{};
-  if (has_model_ && state_ == TrackerState::kLost && lost_frames_ > options_.reacquire_frames)
-    drop_model(kernel);  // re-acquisition failed: a new model (new rotation reference)
-  if (!has_model_) {
+  // No model yet, or re-acquisition has failed for a while: try to build a (new) model.
+  // The old one keeps being searched for until a new one exists, so a driver who looks
+  // ahead again is found with the old rotation reference.
+  const bool rebuild = has_model_ && state_ == TrackerState::kLost &&
+                       lost_frames_ > options_.reacquire_frames;
+  if (!has_model_ || rebuild) {
     FrameResult r;
     r.frame = frame.index;
     r.time_s = frame.time_s;
+    r.state = state_;
     if (try_initialise(frame, kernel)) {
       const Pose p = model_.initial_pose();
       r.success = true;
@@ -169,12 +166,15 @@ void FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequ
       r.n_features = r.n_inliers = static_cast<int>(model_.features.size());
       r.state = TrackerState::kTracking;
       r.model_created = true;
-    } else {
-      r.state = TrackerState::kSearching;
+      req->ready = r;
+      req->has_ready = true;
+      return;
     }
-    req->ready = r;
-    req->has_ready = true;
-    return;
+    if (!has_model_) {
+      req->ready = r;
+      req->has_ready = true;
+      return;
+    }
   }
   // While lost, search with wider windows around the last good pose and, on alternate
   // frames, around the frontal pose at the last position: drivers return to look ahead,

@@ -50,10 +50,10 @@ struct TrackerOptions {
   bool warp_textures = true;
   double min_warp = 0.03;
   ModelBuilderOptions model;
-  // Frontality of a new model (§4.1: the driver looks at the rig): mean feature azimuth
-  // around V0 and the smaller share of features on one side of it.
-  double max_mean_azimuth_deg = 12;
-  double min_side_fraction = 0.3;
+  // Frontality of a new model (§4.1: the driver looks at the rig): the model centre must
+  // project within this fraction of the face width from the detected face's centre.
+  double max_axis_offset = 0.08;       // right camera (the face looks at it)
+  double max_axis_offset_left = 0.3;   // left camera: ~0.15 for a frontal face at 15 deg
   // The joint stereo LM over both cameras' inliers: measured better than the thesis'
   // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).
   StereoPoseOptions pose = [] {
@@ -66,9 +66,10 @@ struct TrackerOptions {
   // a head movement: 30 fps heads turn < 200 deg/s (§7.4), so a few deg per frame.
   double max_rotation_jump_deg = 20;
   // Re-acquisition after a loss: the model's features are searched around the last good
-  // and the frontal pose for this many frames (2 s at 30 fps) before a new model, with a
-  // new rotation reference, is built from the next frontal face.
-  int reacquire_frames = 60;
+  // and the frontal pose; only after this many lost frames (5 s at 30 fps: longer than
+  // mirror or tachograph glances) may a new model, with a new rotation reference, replace
+  // it, built from the next frontal face.
+  int reacquire_frames = 150;
   uint32_t seed = 1;                   // RANSAC and cylinder-fit RNG (deterministic)
 
   bool Check(std::string* error) const;
@@ -124,7 +125,6 @@ class FaceTracker {
     cv::Matx22d A = cv::Matx22d::eye();  // warp the slot currently holds
   };
   int warped_texture(NccKernel& kernel, size_t i, size_t k, Camera c, const Pose& pose);
-  void drop_model(NccKernel& kernel);
 
   StereoRig rig_;
   TrackerOptions options_;

@@ -1,9 +1,12 @@
 // §4.1: face boxes, grid Harris corners, stereo matching; §4.2: triangulation + model.
 #include "engine/pipeline/model_initialiser.h"
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "engine/geometry/epipolar.h"
+#include "engine/geometry/projection.h"
 #include "engine/geometry/triangulation.h"
 #include "engine/match/stereo_matcher.h"
 #include "engine/model/model_builder.h"
@@ -45,7 +48,7 @@ const char* init_outcome_name(InitOutcome o) {
     case InitOutcome::kFewCorners: return "too few corners on the face";
     case InitOutcome::kFewMatches: return "too few stereo matches";
     case InitOutcome::kModelRejected: return "model rejected (cylinder fit or too few features)";
-    case InitOutcome::kNotFrontal: return "face not frontal (features lopsided around the view vector)";
+    case InitOutcome::kNotFrontal: return "face not frontal (head axis off the detected face centre)";
   }
   return "?";
 }
@@ -99,19 +102,21 @@ InitOutcome initialise_model(const StereoRig& rig, const TrackerOptions& o, Face
   FaceModel built;
   if (!build_face_model(rig, candidates, frame.index, o.model, rng, &built).ok())
     return InitOutcome::kModelRejected;
-  // §4.1 assumes the driver looks at the rig: then the features spread evenly on both
-  // sides of the view vector V0. Viola-Jones also fires on turned heads (and a model built
-  // there would carry their rotation as the reference), so lopsided models are refused.
-  double sum = 0;
-  int left_side = 0;
-  for (const Feature& f : built.features) {
-    sum += f.azimuth_deg;
-    left_side += f.azimuth_deg < 0;
+  // §4.1 assumes the driver looks at the rig. Viola-Jones also fires on heads turned by
+  // 30-40 deg, and a model built there would carry that rotation as its reference. On a
+  // turned head the facial features (what the detector boxes) move off the head's axis
+  // by about r sin(yaw), so the axis of the fitted cylinder must project near the centre
+  // of the detection in both cameras.
+  for (Camera cam : {Camera::kRight, Camera::kLeft}) {
+    const cv::Rect& d = cam == Camera::kRight ? boxes->right_detected : boxes->left_detected;
+    cv::Point2d axis_px;
+    if (!project(rig, cam, built.centre_in_cam, &axis_px)) return InitOutcome::kNotFrontal;
+    const double offset = std::abs(axis_px.x - (d.x + d.width / 2.0)) / d.width;
+    // The left camera sees a frontal face (yaw 0 faces the right camera) turned by the
+    // rig's convergence, so its limit is wider.
+    if (offset > (cam == Camera::kRight ? o.max_axis_offset : o.max_axis_offset_left))
+      return InitOutcome::kNotFrontal;
   }
-  const double n = static_cast<double>(built.features.size());
-  const double balance = std::min(left_side, static_cast<int>(n) - left_side) / n;
-  if (std::abs(sum / n) > o.max_mean_azimuth_deg || balance < o.min_side_fraction)
-    return InitOutcome::kNotFrontal;
   *model = std::move(built);
   return InitOutcome::kOk;
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "host/io/json.h"
 #include "host/io/poses_csv.h"
@@ -174,6 +175,35 @@ TEST_F(RunCommand, BatchMatchesRunAndDedupesNames) {
             summary(solo).find("init_frame")->number);
   EXPECT_NE(r.out.find("drive-2"), std::string::npos) << r.out;
   EXPECT_EQ(count_lines(r.out), 3) << r.out;  // header + one line per session
+}
+
+// FORMATS.md allows left.<ext> / right.<ext> videos instead of frame folders.
+TEST_F(RunCommand, RunsOnAVideoSession) {
+  const fs::path d = root_ / "video_session";
+  fs::create_directories(d);
+  fs::copy_file(fs::path(session_) / "rig.yml", d / "rig.yml");
+  for (const char* cam : {"right", "left"}) {
+    cv::VideoWriter w;
+    cv::Mat first = cv::imread((fs::path(session_) / cam / "000000.png").string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(first.empty());
+    ASSERT_TRUE(w.open((d / (std::string(cam) + ".avi")).string(), cv::CAP_FFMPEG,
+                       cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30, first.size(), false));
+    for (int i = 0; i < kFrames; ++i) {
+      char file[32];
+      std::snprintf(file, sizeof file, "%06d.png", i);
+      w.write(cv::imread((fs::path(session_) / cam / file).string(), cv::IMREAD_GRAYSCALE));
+    }
+  }
+  const fs::path out = root_ / "out_video";
+  const Result r = gazeflow("run " + d.string() + " -o " + out.string() + " --backend cpu");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<PoseRow> rows;
+  ASSERT_TRUE(read_poses_csv((out / "poses.csv").string(), &rows).ok());
+  EXPECT_EQ(rows.size(), static_cast<size_t>(kFrames));
+  int with_pose = 0;
+  for (const auto& row : rows) with_pose += row.success;
+  EXPECT_GT(with_pose, kFrames / 2) << "the tracker lost the face in the video session";
+  EXPECT_GE(summary(out).find("init_frame")->number, 0);
 }
 
 TEST_F(RunCommand, MissingSessionDirectory) {
