@@ -177,15 +177,11 @@ void FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequ
     }
   }
   // While lost, search with wider windows around the last good pose and, on alternate
-  // frames, around the frontal pose at the last position: drivers return to look ahead,
-  // and finding the old model there keeps the rotation reference.
+  // frames, around the model-creation pose: drivers return to look ahead from about where
+  // they sat, and finding the old model there keeps the rotation reference.
   req->reacquire = state_ == TrackerState::kLost;
-  if (!req->reacquire) {
-    req->predicted = predict(frame.index);
-  } else {
-    req->predicted = history_.back().second;
-    if (lost_frames_ % 2 == 1) req->predicted.R = cv::Matx33d::eye();
-  }
+  if (!req->reacquire) req->predicted = predict(frame.index);
+  else req->predicted = lost_frames_ % 2 == 1 ? model_.initial_pose() : history_.back().second;
   add_jobs(req->predicted, options_.search_radius_px * (req->reacquire ? 3 : 1), kernel, req);
 }
 
