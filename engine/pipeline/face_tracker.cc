@@ -124,6 +124,51 @@ Pose FaceTracker::predict(int frame) const {
   return {dR * p2.R, p2.t + k * (p2.t - p1.t)};
 }
 
+cv::Vec3d FaceTracker::view_direction(const cv::Vec3d& X, Camera c, const Pose& pose) const {
+  const cv::Vec3d d = pose.R.t() * (camera_centre(rig_, c) - pose.apply(X));
+  return d / cv::norm(d);
+}
+
+void FaceTracker::reregister(const StereoFrame& frame, NccKernel& kernel, const Pose& pose) {
+  const int side = options_.track_sizes.back(), h = side / 2;
+  const double cos_limit = std::cos(options_.reregister_deg * M_PI / 180);
+  for (size_t i = 0; i < model_.features.size(); ++i) {
+    Feature& f = model_.features[i];
+    if (static_cast<int>(f.cluster.size()) >= options_.max_cluster) continue;
+    if (!f.visible(ypr_from_rotation(pose.R))) continue;
+    for (Camera c : {Camera::kRight, Camera::kLeft}) {
+      const cv::Vec3d v = view_direction(f.position, c, pose);
+      bool covered = false;
+      for (const Texture& t : f.cluster)
+        covered |= v.dot(view_direction(f.position, t.camera, t.right_from_model)) > cos_limit;
+      if (covered) continue;
+      cv::Point2d px;
+      if (!project(rig_, c, pose.apply(f.position), &px)) continue;
+      const cv::Mat& img = c == Camera::kRight ? frame.right : frame.left;
+      const cv::Rect r(cvRound(px.x) - h, cvRound(px.y) - h, side, side);
+      if ((r & cv::Rect(0, 0, img.cols, img.rows)) != r) continue;
+      Texture t;
+      t.patch = img(r).clone();
+      t.camera = c;
+      t.pose_at_capture = ypr_from_rotation(pose.R);
+      t.frame = frame.index;
+      t.right_from_model = pose;
+      std::array<WarpSlot, 2> slots;
+      bool ok = true;
+      for (int k = 0; k < 2; ++k) ok &= kernel.add_texture({t.patch, options_.track_sizes}, &slots[k].id).ok();
+      if (!ok) {
+        for (auto& sl : slots)
+          if (sl.id >= 0) kernel.remove_texture(sl.id);
+        continue;
+      }
+      t.kernel_texture_id = slots[static_cast<int>(c)].id;
+      f.cluster.push_back(std::move(t));
+      slots_[i].push_back(slots);
+      break;  // one new texture per feature and frame
+    }
+  }
+}
+
 void FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* req) {
   const YawPitchRoll ypr = ypr_from_rotation(pose.R);
   for (size_t i = 0; i < model_.features.size(); ++i) {
@@ -136,7 +181,17 @@ void FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, Trac
       const cv::Rect window(cvRound(px.x) - radius, cvRound(px.y) - radius, 2 * radius + 1,
                             2 * radius + 1);
       if ((window & cv::Rect(0, 0, rig_.image_width, rig_.image_height)).area() == 0) continue;
-      for (size_t k = 0; k < f.cluster.size(); ++k) {
+      // eq. 5.7 over the textures captured nearest to this view (all while the cluster is
+      // small): the best of them is taken in finish().
+      std::vector<std::pair<double, size_t>> order;
+      const cv::Vec3d v = view_direction(f.position, cam, pose);
+      for (size_t k = 0; k < f.cluster.size(); ++k)
+        order.emplace_back(-v.dot(view_direction(f.position, f.cluster[k].camera,
+                                                 f.cluster[k].right_from_model)), k);
+      std::sort(order.begin(), order.end());
+      if (static_cast<int>(order.size()) > options_.textures_per_search)
+        order.resize(options_.textures_per_search);
+      for (const auto& [unused, k] : order) {
         const int id = warped_texture(kernel, i, k, cam, pose);
         if (id < 0) continue;
         req->jobs.push_back({static_cast<int>(cam), id, window});
@@ -148,6 +203,7 @@ void FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, Trac
 
 void FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* req) {
   *req = TrackRequest{};
+  kernel_ = &kernel;
   // No model yet, or re-acquisition has failed for a while: try to build a (new) model.
   // The old one keeps being searched for until a new one exists, so a driver who looks
   // ahead again is found with the old rotation reference.
@@ -249,6 +305,8 @@ FrameResult FaceTracker::finish(const StereoFrame& frame, const TrackRequest& re
     history_.emplace_back(frame.index, pose.right_from_model);
     if (history_.size() > 2) history_.erase(history_.begin());
     ++stats_.frames_with_pose;
+    if (kernel_ && pose.confidence >= options_.reregister_min_confidence)
+      reregister(frame, *kernel_, pose.right_from_model);
   } else {
     if (state_ == TrackerState::kTracking) ++stats_.losses;
     state_ = TrackerState::kLost;

@@ -49,6 +49,13 @@ struct TrackerOptions {
   // plane on the model cylinder) when the warp differs from identity by more than this.
   bool warp_textures = true;
   double min_warp = 0.03;
+  // Re-registering (§5.2, simplified): after a confident pose, a feature seen from a
+  // direction more than this far (deg) from every texture in its cluster gets a new
+  // texture cut at its model projection; tracking correlates the textures nearest in view.
+  double reregister_deg = 10;
+  int max_cluster = 8;               // textures per feature at most
+  int textures_per_search = 2;       // nearest-view textures correlated per feature and camera
+  double reregister_min_confidence = 0.5;
   ModelBuilderOptions model;
   // Frontality of a new model (§4.1: the driver looks at the rig): the model centre must
   // project within this fraction of the face width from the detected face's centre.
@@ -125,6 +132,10 @@ class FaceTracker {
     cv::Matx22d A = cv::Matx22d::eye();  // warp the slot currently holds
   };
   int warped_texture(NccKernel& kernel, size_t i, size_t k, Camera c, const Pose& pose);
+  // Unit direction from the feature towards camera c, model frame, at a pose.
+  cv::Vec3d view_direction(const cv::Vec3d& X, Camera c, const Pose& pose) const;
+  void reregister(const StereoFrame& frame, NccKernel& kernel, const Pose& pose);
+  NccKernel* kernel_ = nullptr;  // the kernel of the last prepare(), for re-registering
 
   StereoRig rig_;
   TrackerOptions options_;
