@@ -1,4 +1,5 @@
 // Epipolar matrices, curves and the 7-px band cover of the converged rig.
+#include "tests/engine/test_rig.h"
 #include "engine/geometry/epipolar.h"
 
 #include <gtest/gtest.h>
@@ -15,21 +16,7 @@
 namespace gazeflow {
 namespace {
 
-// Right camera = reference; left camera at x = -200 mm toed in by 15 deg (axes meet at
-// ~746 mm). Optional small distortion on both cameras.
-StereoRig make_rig(bool distortion) {
-  StereoRig rig;
-  rig.image_width = 1392;
-  rig.image_height = 1040;
-  rig.right.K = rig.left.K = cv::Matx33d(1400, 0, 696, 0, 1400, 520, 0, 0, 1);
-  if (distortion) {
-    rig.right.D = cv::Matx<double, 1, 5>(-0.08, 0.05, 0.0005, -0.0003, 0.01);
-    rig.left.D = cv::Matx<double, 1, 5>(-0.1, 0.08, -0.0004, 0.0006, -0.02);
-  }
-  rig.R = rotation_from_ypr({-15, 0, 0});
-  rig.T = -(rig.R * cv::Vec3d(-200, 0, 0));
-  return rig;
-}
+StereoRig make_rig(bool distortion) { return testing::converged_test_rig(distortion); }
 
 double distance_to_polyline(const cv::Point2d& q, const std::vector<cv::Point2d>& p) {
   double best = 1e300;

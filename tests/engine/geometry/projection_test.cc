@@ -1,4 +1,5 @@
 // Projection / undistortion of the converged rig against OpenCV's own model.
+#include "tests/engine/test_rig.h"
 #include "engine/geometry/projection.h"
 
 #include <gtest/gtest.h>
@@ -12,21 +13,7 @@
 namespace gazeflow {
 namespace {
 
-// The thesis-like converged rig: right camera = reference, left camera 200 mm to its left
-// (x = -200) toed in by 15 deg so the optical axes meet at z = 200 / tan 15 deg ~ 746 mm.
-StereoRig make_rig(bool distortion) {
-  StereoRig rig;
-  rig.image_width = 1392;
-  rig.image_height = 1040;
-  rig.right.K = rig.left.K = cv::Matx33d(1400, 0, 696, 0, 1400, 520, 0, 0, 1);
-  if (distortion) {
-    rig.right.D = cv::Matx<double, 1, 5>(-0.08, 0.05, 0.0005, -0.0003, 0.01);
-    rig.left.D = cv::Matx<double, 1, 5>(-0.1, 0.08, -0.0004, 0.0006, -0.02);
-  }
-  rig.R = rotation_from_ypr({-15, 0, 0});
-  rig.T = -(rig.R * cv::Vec3d(-200, 0, 0));
-  return rig;
-}
+StereoRig make_rig(bool distortion) { return testing::converged_test_rig(distortion); }
 
 std::vector<cv::Vec3d> face_points(int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> xy(-150, 150), z(450, 1400);

@@ -1,4 +1,5 @@
 // Initial model formation (§4.2.1-4.2.2) from triangulated synthetic stereo matches.
+#include "tests/engine/test_rig.h"
 #include "engine/model/model_builder.h"
 
 #include <gtest/gtest.h>
@@ -17,19 +18,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kPatch = 31;
 
-// Right camera = reference; left camera at x = -200 mm toed in by 15 deg (axes meet at
-// ~746 mm), small distortion.
-StereoRig make_rig() {
-  StereoRig rig;
-  rig.image_width = 1392;
-  rig.image_height = 1040;
-  rig.right.K = rig.left.K = cv::Matx33d(1400, 0, 696, 0, 1400, 520, 0, 0, 1);
-  rig.right.D = cv::Matx<double, 1, 5>(-0.08, 0.05, 0.0005, -0.0003, 0.01);
-  rig.left.D = cv::Matx<double, 1, 5>(-0.1, 0.08, -0.0004, 0.0006, -0.02);
-  rig.R = rotation_from_ypr({-15, 0, 0});
-  rig.T = -(rig.R * cv::Vec3d(-200, 0, 0));
-  return rig;
-}
+StereoRig make_rig() { return testing::converged_test_rig(true); }
 
 enum Kind { kSurface, kNose, kFar, kNear, kBadMatch };
 
