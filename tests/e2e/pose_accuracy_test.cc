@@ -1,6 +1,6 @@
-// Accuracy floors of the pose pipeline on short simulator sessions. The floors are the
-// thesis' Table 7.1 *with* bundle adjustment (yaw 0.98 / 1.54, pitch 1.81, roll 1.16),
-// which the issue sets as the goal; measured values are well below them (docs/pipeline.md).
+// Accuracy floors of the pose pipeline on short simulator sessions. Each floor sits about
+// 1.5x above the value measured when it was set (given beside it), so a regression shows
+// long before the thesis' Table 7.1 values (yaw 0.98 / 1.54, pitch 1.81, roll 1.16) would.
 #include "tests/e2e/e2e_session.h"
 
 namespace gazeflow::e2e {
@@ -11,22 +11,21 @@ TEST(PoseAccuracy, YawSweepWithinThirtyDegrees) {
   const E2eRun r = run_scenario("yaw_sweep", 12, 75);
   EXPECT_EQ(r.stats.init_frame, 0);
   EXPECT_GE(r.report.success_rate, 0.99);
-  EXPECT_LT(bin_error(r.report.yaw, "[0,15)"), 0.98);
-  EXPECT_LT(bin_error(r.report.yaw, "[15,30)"), 1.54);
-  EXPECT_LT(bin_error(r.report.pitch, "[0,15)"), 1.81);
-  EXPECT_LT(r.report.geodesic_deg.mean, 1.5);
+  EXPECT_LT(bin_error(r.report.yaw, "[0,15)"), 0.21);    // measured 0.14
+  EXPECT_LT(bin_error(r.report.yaw, "[15,30)"), 0.81);   // 0.54
+  EXPECT_LT(bin_error(r.report.pitch, "[0,15)"), 0.35);  // 0.23
+  EXPECT_LT(r.report.geodesic_deg.mean, 0.51);           // 0.34
 }
 
-// pitch_roll up to about 17 deg of pitch (first 65 frames). Beyond ~15 deg of pitch the
-// frontal textures stop matching without patch warping (§5.1.1, the next milestone).
+// pitch_roll up to about 17 deg of pitch (first 65 frames).
 TEST(PoseAccuracy, PitchUpToFifteenDegrees) {
   const E2eRun r = run_scenario("pitch_roll", 12, 65);
   EXPECT_EQ(r.stats.init_frame, 0);
   EXPECT_GE(r.report.success_rate, 0.99);
-  EXPECT_LT(bin_error(r.report.pitch, "[0,15)"), 1.81);
-  EXPECT_LT(bin_error(r.report.yaw, "[0,15)"), 0.98);
-  EXPECT_LT(bin_error(r.report.roll, "[0,15)"), 1.16);
-  EXPECT_LT(r.report.geodesic_deg.mean, 1.5);
+  EXPECT_LT(bin_error(r.report.pitch, "[0,15)"), 0.56);  // measured 0.37
+  EXPECT_LT(bin_error(r.report.yaw, "[0,15)"), 0.21);    // 0.14
+  EXPECT_LT(bin_error(r.report.roll, "[0,15)"), 0.05);   // 0.03
+  EXPECT_LT(r.report.geodesic_deg.mean, 0.68);           // 0.45
 }
 
 }  // namespace
