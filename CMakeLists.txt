@@ -29,6 +29,7 @@ endif()
 # Every module includes from the repository root: #include "kernels/ncc.h".
 include_directories(${CMAKE_SOURCE_DIR})
 
+add_subdirectory(base)
 add_subdirectory(shaders)
 add_subdirectory(kernels)
 add_subdirectory(engine)

@@ -2,7 +2,7 @@
 // or frames held in memory. Called from one thread at a time, in frame order.
 #pragma once
 #include "engine/pipeline/stereo_frame.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

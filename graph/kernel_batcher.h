@@ -16,7 +16,7 @@
 #include <tbb/concurrent_queue.h>
 
 #include "kernels/ncc.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -280,17 +280,13 @@ void SessionGraph::Impl::start_next() {
   if (next_to_start < sessions.size()) sessions[next_to_start++]->source.activate();
 }
 
-bool SessionGraphOptions::Check(std::string* error) const {
-  if (in_flight < 1) {
-    *error = "in_flight must be at least 1 (got " + std::to_string(in_flight) + ")";
-    return false;
-  }
-  if (max_concurrent_sessions < 0) {
-    *error = "max_concurrent_sessions must be >= 0 (got " +
-             std::to_string(max_concurrent_sessions) + ")";
-    return false;
-  }
-  return true;
+Status SessionGraphOptions::Check() const {
+  if (in_flight < 1)
+    return Status::Error("in_flight must be at least 1 (got " + std::to_string(in_flight) + ")");
+  if (max_concurrent_sessions < 0)
+    return Status::Error("max_concurrent_sessions must be >= 0 (got " +
+                         std::to_string(max_concurrent_sessions) + ")");
+  return Status::Ok();
 }
 
 SessionGraph::SessionGraph(NccKernel& kernel, const SessionGraphOptions& options)
@@ -305,8 +301,7 @@ int SessionGraph::add_session(SessionSpec spec) {
 }
 
 Status SessionGraph::run() {
-  std::string why;
-  if (!options_.Check(&why)) return Status::Error("session graph: " + why);
+  if (Status s = options_.Check(); !s.ok()) return Status::Error("session graph: " + s.message());
   for (const auto& s : impl_->sessions)
     if (!s->spec.source || !s->spec.processor)
       return Status::Error("session graph: a session has no source or no processor");

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "base/status.h"
 #include "engine/pipeline/frame_result.h"
 #include "graph/frame_processor.h"
 #include "graph/frame_source.h"
 #include "graph/kernel_batcher.h"
 #include "graph/locked_kernel.h"
 #include "kernels/ncc.h"
-#include "kernels/status.h"
 
 namespace gazeflow {
 
@@ -30,7 +30,7 @@ struct SessionGraphOptions {
   // Sessions running at the same time; the others start as these end (0 = all at once).
   int max_concurrent_sessions = 0;
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 struct SessionSpec {

@@ -4,7 +4,7 @@ file(GLOB kernel_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 file(GLOB vk_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cc)
 add_library(gazeflow_kernels STATIC ${kernel_sources} ${vk_sources})
 target_link_libraries(gazeflow_kernels
-  PUBLIC opencv_core opencv_imgproc
+  PUBLIC gazeflow_base opencv_core opencv_imgproc
   PRIVATE gazeflow_shaders Vulkan::Vulkan TBB::tbb)
 # The CPU kernels are the hot path on every machine without a GPU.
 target_compile_options(gazeflow_kernels PRIVATE -O3)

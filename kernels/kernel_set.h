@@ -7,7 +7,7 @@
 #include "kernels/backend.h"
 #include "kernels/ncc.h"
 #include "kernels/projections.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -7,7 +7,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

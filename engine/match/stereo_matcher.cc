@@ -6,16 +6,12 @@
 
 namespace gazeflow {
 
-bool StereoMatchOptions::Check(std::string* error) const {
-  if (sizes.empty() || static_cast<int>(sizes.size()) > kMaxNccSizes) {
-    *error = "stereo matching needs 1.." + std::to_string(kMaxNccSizes) + " patch sizes";
-    return false;
-  }
-  if (consistency_tol_px < 0) {
-    *error = "consistency tolerance must be >= 0";
-    return false;
-  }
-  return true;
+Status StereoMatchOptions::Check() const {
+  if (sizes.empty() || static_cast<int>(sizes.size()) > kMaxNccSizes)
+    return Status::Error("stereo matching needs 1.." + std::to_string(kMaxNccSizes) +
+                         " patch sizes");
+  if (consistency_tol_px < 0) return Status::Error("consistency tolerance must be >= 0");
+  return Status::Ok();
 }
 
 namespace {
@@ -62,8 +58,7 @@ Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
                     std::span<const cv::Point2f> points, const WindowFn& forward,
                     const WindowFn& backward, const StereoMatchOptions& o,
                     std::vector<StereoMatch>* matches) {
-  std::string error;
-  if (!o.Check(&error)) return Status::Error(error);
+  if (Status s = o.Check(); !s.ok()) return s;
   const int side = o.sizes.back();
   matches->assign(points.size(), StereoMatch{});
   std::vector<int> textures;

@@ -8,8 +8,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "base/status.h"
 #include "kernels/ncc.h"
-#include "kernels/status.h"
 
 namespace gazeflow {
 
@@ -20,7 +20,7 @@ struct StereoMatchOptions {
   float consistency_tol_px = 1.0f;     // back-match must land this close (sub-pixel)
   float min_peak_ratio = 0.0f;         // optional ambiguity rejection (0 = off)
   bool subpixel = true;                // parabolic peak refinement (else integer argmax)
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 enum class MatchReject { kNone, kNoWindow, kLowScore, kAmbiguous, kInconsistent };

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/model/cylinder.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

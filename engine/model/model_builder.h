@@ -10,7 +10,7 @@
 #include "engine/geometry/stereo_rig.h"
 #include "engine/model/cylinder_fit.h"
 #include "engine/model/face_model.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

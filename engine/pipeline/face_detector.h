@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
 
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -16,26 +16,18 @@
 
 namespace gazeflow {
 
-bool TrackerOptions::Check(std::string* error) const {
-  if (track_sizes.empty() || stereo_sizes.empty()) {
-    *error = "patch sizes must not be empty";
-    return false;
-  }
-  if (search_radius_px < 1 || grid_cells < 1 || corners_per_cell < 1 || min_inliers < 4) {
-    *error = "search radius, grid and inlier minimum must be positive";
-    return false;
-  }
-  if (Status s = model.Check(); !s.ok()) {
-    *error = s.message();
-    return false;
-  }
-  return pose.Check(error);
+Status TrackerOptions::Check() const {
+  if (track_sizes.empty() || stereo_sizes.empty())
+    return Status::Error("patch sizes must not be empty");
+  if (search_radius_px < 1 || grid_cells < 1 || corners_per_cell < 1 || min_inliers < 4)
+    return Status::Error("search radius, grid and inlier minimum must be positive");
+  if (Status s = model.Check(); !s.ok()) return s;
+  return pose.Check();
 }
 
 Status FaceTracker::Create(const StereoRig& rig, const TrackerOptions& options,
                            std::unique_ptr<FaceTracker>* out) {
-  std::string error;
-  if (!options.Check(&error)) return Status::Error("tracker options: " + error);
+  if (Status s = options.Check(); !s.ok()) return Status::Error("tracker options: " + s.message());
   std::unique_ptr<FaceTracker> t(new FaceTracker(rig, options));
   if (Status s = FaceDetector::Create(options.face_cascade, options.detect_downscale, &t->detector_);
       !s.ok())

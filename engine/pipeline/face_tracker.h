@@ -27,7 +27,7 @@
 #include "engine/pose/pose_estimator.h"
 #include "engine/pose/stereo_pose.h"
 #include "kernels/ncc.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 
@@ -79,7 +79,7 @@ struct TrackerOptions {
   int reacquire_frames = 150;
   uint32_t seed = 1;                   // RANSAC and cylinder-fit RNG (deterministic)
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 // The NCC jobs a frame needs. Job images index {0: right, 1: left} of the frame.

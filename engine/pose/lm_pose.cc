@@ -27,17 +27,14 @@ double rms(const std::vector<double>& d) {
 
 }  // namespace
 
-bool LmPoseOptions::Check(std::string* error) const {
-  auto fail = [&](const char* what) {
-    if (error) *error = std::string("LmPoseOptions: ") + what;
-    return false;
-  };
+Status LmPoseOptions::Check() const {
+  auto fail = [](const char* what) { return Status::Error(std::string("LmPoseOptions: ") + what); };
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (!(function_tolerance >= 0) || !(gradient_tolerance >= 0) || !(parameter_tolerance >= 0))
     return fail("tolerances must be >= 0");
   if (!(huber_px >= 0)) return fail("huber_px must be >= 0 (0 = plain least squares)");
   if (irls_rounds < 1) return fail("irls_rounds must be >= 1");
-  return true;
+  return Status::Ok();
 }
 
 bool refine_pose_lm(const std::vector<PoseView>& views, const LmPoseOptions& options,

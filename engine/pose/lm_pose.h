@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "base/status.h"
 #include "engine/pose/pose.h"
 #include "engine/pose/reprojection_cost.h"
 
@@ -28,7 +29,7 @@ struct LmPoseOptions {
   // Reweighted solves when huber_px > 0.
   int irls_rounds = 3;
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 struct LmPoseSummary {

@@ -14,16 +14,12 @@ double distance(const cv::Point2d& a, const cv::Point2d& b) {
 }
 }  // namespace
 
-bool CameraPoseOptions::Check(std::string* error) const {
-  if (!ransac.Check(error) || !sample_posit.Check(error) || !posit.Check(error) ||
-      !sample_lm.Check(error) ||
-      !final_lm.Check(error))
-    return false;
-  if (final_rounds < 0) {
-    if (error) *error = "CameraPoseOptions: final_rounds must be >= 0";
-    return false;
-  }
-  return true;
+Status CameraPoseOptions::Check() const {
+  for (const Status& s : {ransac.Check(), sample_posit.Check(), posit.Check(), sample_lm.Check(),
+                          final_lm.Check()})
+    if (!s.ok()) return s;
+  if (final_rounds < 0) return Status::Error("CameraPoseOptions: final_rounds must be >= 0");
+  return Status::Ok();
 }
 
 bool PnpEstimator::Estimate(const std::vector<X_t>& X, const std::vector<Y_t>& x,

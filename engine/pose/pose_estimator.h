@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "base/status.h"
 #include "engine/pose/lm_pose.h"
 #include "engine/pose/pose.h"
 #include "engine/pose/posit.h"
@@ -62,7 +63,7 @@ struct CameraPoseOptions {
   // RANSAC model). The refinement uses the selected solver: POSIT stays POSIT (thesis).
   int final_rounds = 2;
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 struct CameraPoseResult {

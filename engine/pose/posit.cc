@@ -10,16 +10,13 @@
 
 namespace gazeflow {
 
-bool PositOptions::Check(std::string* error) const {
-  auto fail = [&](const char* what) {
-    if (error) *error = std::string("PositOptions: ") + what;
-    return false;
-  };
+Status PositOptions::Check() const {
+  auto fail = [](const char* what) { return Status::Error(std::string("PositOptions: ") + what); };
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (!(epsilon_tolerance > 0)) return fail("epsilon_tolerance must be > 0");
   if (!(min_thickness_ratio >= 0 && min_thickness_ratio < 1))
     return fail("min_thickness_ratio must be in [0, 1)");
-  return true;
+  return Status::Ok();
 }
 
 bool posit(const std::vector<cv::Point3d>& model_points,

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "base/status.h"
 #include "engine/pose/pose.h"
 
 namespace gazeflow {
@@ -22,7 +23,7 @@ struct PositOptions {
   // this are treated as coplanar (this implementation needs a non-coplanar cloud).
   double min_thickness_ratio = 1e-3;
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 struct PositSummary {

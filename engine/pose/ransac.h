@@ -25,6 +25,8 @@
 #include <utility>
 #include <vector>
 
+#include "base/status.h"
+
 namespace gazeflow {
 
 struct RansacOptions {
@@ -42,7 +44,7 @@ struct RansacOptions {
   // Live mode only: stop after this much wall time (ms). 0 = off (results stay deterministic).
   double time_budget_ms = 0.0;
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 template <class Model>

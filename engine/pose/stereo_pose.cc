@@ -6,13 +6,12 @@
 
 namespace gazeflow {
 
-bool StereoPoseOptions::Check(std::string* error) const {
-  if (!camera.Check(error) || !joint_lm.Check(error)) return false;
-  if (min_inliers < PnpEstimator::kMinNumSamples) {
-    if (error) *error = "StereoPoseOptions: min_inliers must be >= 7 (the RANSAC sample size)";
-    return false;
-  }
-  return true;
+Status StereoPoseOptions::Check() const {
+  if (Status s = camera.Check(); !s.ok()) return s;
+  if (Status s = joint_lm.Check(); !s.ok()) return s;
+  if (min_inliers < PnpEstimator::kMinNumSamples)
+    return Status::Error("StereoPoseOptions: min_inliers must be >= 7 (the RANSAC sample size)");
+  return Status::Ok();
 }
 
 Pose fuse_poses(const Pose& right_from_model_r, int inliers_r, const Pose& right_from_model_l,

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "base/status.h"
 #include "engine/geometry/stereo_rig.h"
 #include "engine/pose/lm_pose.h"
 #include "engine/pose/pose.h"
@@ -37,7 +38,7 @@ struct StereoPoseOptions {
     return o;
   }();
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 struct StereoPoseResult {

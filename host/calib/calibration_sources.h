@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "host/calib/board_observations.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -42,21 +42,18 @@ cv::Matx<double, R, C> to_matx(const cv::Mat& m) {
 
 }  // namespace
 
-bool StereoCalibrationOptions::Check(std::string* error) const {
-  if (board.width < 2 || board.height < 2) {
-    *error = "board must have at least 2x2 inner corners";
-    return false;
-  }
-  if (!(square_mm > 0)) { *error = "square size must be > 0 mm"; return false; }
-  if (every < 1) { *error = "--every must be >= 1"; return false; }
-  if (!(fps >= 0)) { *error = "fps must be >= 0"; return false; }
-  return true;
+Status StereoCalibrationOptions::Check() const {
+  if (board.width < 2 || board.height < 2)
+    return Status::Error("board must have at least 2x2 inner corners");
+  if (!(square_mm > 0)) return Status::Error("square size must be > 0 mm");
+  if (every < 1) return Status::Error("--every must be >= 1");
+  if (!(fps >= 0)) return Status::Error("fps must be >= 0");
+  return Status::Ok();
 }
 
 Status calibrate_stereo(const BoardObservations& obs, const StereoCalibrationOptions& options,
                         StereoCalibrationResult* result) {
-  std::string why;
-  if (!options.Check(&why)) return Status::Error(why);
+  if (Status s = options.Check(); !s.ok()) return s;
   StereoCalibrationResult r;
   r.pairs_seen = obs.pairs_seen();
   r.used = obs.used();
@@ -116,8 +113,7 @@ Status calibrate_stereo(const BoardObservations& obs, const StereoCalibrationOpt
 Status calibrate_to_file(const StereoCalibrationInput& input,
                          const StereoCalibrationOptions& options, const std::string& out_path,
                          StereoCalibrationResult* result) {
-  std::string why;
-  if (!options.Check(&why)) return Status::Error(why);
+  if (Status s = options.Check(); !s.ok()) return s;
   const bool images = !input.left_glob.empty() || !input.right_glob.empty();
   const bool videos = !input.left_video.empty() || !input.right_video.empty();
   if (images == videos)

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "base/status.h"
 #include "engine/geometry/stereo_rig.h"
 #include "host/calib/board_observations.h"
-#include "kernels/status.h"
 
 namespace gazeflow {
 
@@ -16,7 +16,7 @@ struct StereoCalibrationOptions {
   double square_mm = 25;   // side of one square; sets the unit of T
   int every = 10;          // video input: use every N-th frame
   double fps = 0;          // rig.yml fps; 0 = the video's rate, or 30 for images
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 // Where the pairs come from: both globs, or both videos.

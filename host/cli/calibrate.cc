@@ -48,8 +48,7 @@ int run_calibrate(int argc, char** argv) {
   if (!args.get_double("square", &options.square_mm) || !args.get_int("every", &options.every) ||
       !args.get_double("fps", &options.fps))
     return fail(args.error(), 2);
-  std::string why;
-  if (!options.Check(&why)) return fail(why, 2);
+  if (Status s = options.Check(); !s.ok()) return fail(s.message(), 2);
 
   StereoCalibrationResult r;
   const Status s = calibrate_to_file(input, options, out, &r);

@@ -38,9 +38,8 @@ int run_eval(int argc, char** argv) {
     std::fprintf(stderr, "gazeflow eval: %s\n", args.error().c_str());
     return 2;
   }
-  std::string why;
-  if (!options.Check(&why)) {
-    std::fprintf(stderr, "gazeflow eval: %s\n", why.c_str());
+  if (Status s = options.Check(); !s.ok()) {
+    std::fprintf(stderr, "gazeflow eval: %s\n", s.message().c_str());
     return 2;
   }
   const std::string& session = args.positional()[0];

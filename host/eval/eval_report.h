@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "base/status.h"
 #include "host/eval/error_stats.h"
 
 namespace gazeflow {
@@ -18,7 +19,7 @@ struct EvalOptions {
   // An estimated blink matches a true one when their frame runs overlap after growing
   // each by this many frames (eyelid estimates lag or lead the truth slightly).
   int blink_match_tolerance_frames = 2;
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 // One cell of Table 7.1: mean |error| of one angle over frames whose |true relative angle|

@@ -41,24 +41,19 @@ bool finite3(double x, double y, double z) {
 
 }  // namespace
 
-bool EvalOptions::Check(std::string* error) const {
-  if (!(lost_geodesic_deg > 0)) { *error = "lost_geodesic_deg must be > 0"; return false; }
-  if (!(blink_eye_open_below > 0 && blink_eye_open_below <= 1)) {
-    *error = "blink_eye_open_below must be in (0, 1]";
-    return false;
-  }
-  if (blink_match_tolerance_frames < 0) {
-    *error = "blink_match_tolerance_frames must be >= 0";
-    return false;
-  }
-  return true;
+Status EvalOptions::Check() const {
+  if (!(lost_geodesic_deg > 0)) return Status::Error("lost_geodesic_deg must be > 0");
+  if (!(blink_eye_open_below > 0 && blink_eye_open_below <= 1))
+    return Status::Error("blink_eye_open_below must be in (0, 1]");
+  if (blink_match_tolerance_frames < 0)
+    return Status::Error("blink_match_tolerance_frames must be >= 0");
+  return Status::Ok();
 }
 
 Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseRow>& poses,
                      int init_frame, const EvalOptions& options, EvalReport* report,
                      const EvalSources& sources) {
-  std::string why;
-  if (!options.Check(&why)) return Status::Error("eval options: " + why);
+  if (Status s = options.Check(); !s.ok()) return Status::Error("eval options: " + s.message());
   std::map<int, const TruthRow*> truth_at;
   std::map<int, const PoseRow*> pose_at;
   Status s;

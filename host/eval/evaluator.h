@@ -7,7 +7,7 @@
 #include "host/eval/eval_report.h"
 #include "host/io/poses_csv.h"
 #include "host/io/truth_csv.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "engine/geometry/stereo_rig.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

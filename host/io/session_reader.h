@@ -8,7 +8,7 @@
 
 #include "engine/geometry/stereo_rig.h"
 #include "engine/pipeline/stereo_frame.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

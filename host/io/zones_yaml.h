@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "engine/gaze/zones.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

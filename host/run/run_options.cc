@@ -22,20 +22,12 @@ bool parse_int(const std::string& s, long lo, long hi, long* out) {
 
 }  // namespace
 
-bool RunOptions::Check(std::string* error) const {
-  if (in_flight < 1) {
-    *error = "--in-flight must be at least 1";
-    return false;
-  }
-  if (max_frames < -1 || max_frames == 0) {
-    *error = "--max-frames must be a positive number of frames";
-    return false;
-  }
-  if (jobs < 0) {
-    *error = "-j must be a positive number of sessions";
-    return false;
-  }
-  return true;
+Status RunOptions::Check() const {
+  if (in_flight < 1) return Status::Error("--in-flight must be at least 1");
+  if (max_frames < -1 || max_frames == 0)
+    return Status::Error("--max-frames must be a positive number of frames");
+  if (jobs < 0) return Status::Error("-j must be a positive number of sessions");
+  return Status::Ok();
 }
 
 const std::vector<std::string>& run_option_names() {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "base/status.h"
 #include "engine/pipeline/face_tracker.h"
 #include "graph/session_graph.h"
 #include "kernels/backend.h"
-#include "kernels/status.h"
 
 namespace gazeflow {
 
@@ -22,7 +22,7 @@ struct RunOptions {
   int in_flight = 4;                         // SessionGraphOptions::in_flight
   int jobs = 0;                              // sessions at once (batch -j); 0 = default
 
-  bool Check(std::string* error) const;
+  Status Check() const;
 };
 
 // The option names (without "--") parse_run_options reads.

@@ -5,7 +5,7 @@
 
 #include "engine/pipeline/frame_result.h"
 #include "host/io/poses_csv.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -45,8 +45,7 @@ int worse_exit(int a, int b) { return severity(a) >= severity(b) ? a : b; }
 Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& options,
                     KernelSet& kernels, ProgressLine* progress,
                     std::vector<SessionReport>* reports, BatchStats* batch_stats) {
-  std::string why;
-  if (!options.Check(&why)) return Status::Error(why);
+  if (Status s = options.Check(); !s.ok()) return s;
   reports->assign(jobs.size(), SessionReport{});
   const TrackerOptions tracker = tracker_options(options);
 

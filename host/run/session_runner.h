@@ -14,7 +14,7 @@
 #include "host/run/run_options.h"
 #include "host/run/summary.h"
 #include "kernels/kernel_set.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

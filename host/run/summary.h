@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

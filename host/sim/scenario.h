@@ -20,7 +20,7 @@
 #include "engine/geometry/rotation.h"
 #include "host/sim/motion.h"
 #include "host/sim/sim_options.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -25,7 +25,7 @@
 #include "host/sim/sensor.h"
 #include "host/sim/shading.h"
 #include "host/sim/sim_options.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow {
 

@@ -5,7 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "kernels/status.h"
+#include "base/status.h"
 #include "kernels/vk/device.h"
 
 namespace gazeflow::vk {

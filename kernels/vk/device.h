@@ -9,7 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "kernels/status.h"
+#include "base/status.h"
 #include "kernels/vk/vk_kernels.h"
 
 namespace gazeflow::vk {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "kernels/kernel_set.h"
-#include "kernels/status.h"
+#include "base/status.h"
 
 namespace gazeflow::vk {
 

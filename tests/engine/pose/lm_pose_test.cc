@@ -116,12 +116,10 @@ TEST(LmPose, StereoViewsRecoverExactPose) {
 }
 
 TEST(LmPose, OptionsCheck) {
-  std::string error;
-  EXPECT_TRUE(LmPoseOptions{}.Check(&error));
+  EXPECT_TRUE(LmPoseOptions{}.Check().ok());
   LmPoseOptions o;
   o.huber_px = -1;
-  EXPECT_FALSE(o.Check(&error));
-  EXPECT_NE(error.find("huber_px"), std::string::npos);
+  EXPECT_NE(o.Check().message().find("huber_px"), std::string::npos);
 }
 
 }  // namespace

@@ -117,18 +117,16 @@ TEST(PoseEstimator, PredictedPoseSeedsLmHypotheses) {
 }
 
 TEST(PoseEstimator, OptionsCheck) {
-  std::string error;
-  EXPECT_TRUE(CameraPoseOptions{}.Check(&error));
+  EXPECT_TRUE(CameraPoseOptions{}.Check().ok());
   CameraPoseOptions o;
   o.ransac.max_residual = 0;
-  EXPECT_FALSE(o.Check(&error));
-  EXPECT_NE(error.find("RansacOptions"), std::string::npos);
+  EXPECT_NE(o.Check().message().find("RansacOptions"), std::string::npos);
   o = CameraPoseOptions{};
   o.final_lm.irls_rounds = 0;
-  EXPECT_FALSE(o.Check(&error));
+  EXPECT_FALSE(o.Check().ok());
   o = CameraPoseOptions{};
   o.final_rounds = -1;
-  EXPECT_FALSE(o.Check(&error));
+  EXPECT_FALSE(o.Check().ok());
 }
 
 }  // namespace

@@ -76,12 +76,10 @@ TEST(Posit, RejectsDegenerateInput) {
 }
 
 TEST(Posit, OptionsCheck) {
-  std::string error;
-  EXPECT_TRUE(PositOptions{}.Check(&error));
+  EXPECT_TRUE(PositOptions{}.Check().ok());
   PositOptions o;
   o.max_iterations = 0;
-  EXPECT_FALSE(o.Check(&error));
-  EXPECT_NE(error.find("max_iterations"), std::string::npos);
+  EXPECT_NE(o.Check().message().find("max_iterations"), std::string::npos);
 }
 
 }  // namespace

@@ -163,18 +163,16 @@ TEST(Ransac, UniformIndexCoversRange) {
 }
 
 TEST(Ransac, OptionsCheck) {
-  std::string error;
-  EXPECT_TRUE(RansacOptions{}.Check(&error));
+  EXPECT_TRUE(RansacOptions{}.Check().ok());
   RansacOptions o;
   o.confidence = 1.0;
-  EXPECT_FALSE(o.Check(&error));
-  EXPECT_NE(error.find("confidence"), std::string::npos);
+  EXPECT_NE(o.Check().message().find("confidence"), std::string::npos);
   o = RansacOptions{};
   o.min_iterations = o.max_iterations + 1;
-  EXPECT_FALSE(o.Check(&error));
+  EXPECT_FALSE(o.Check().ok());
   o = RansacOptions{};
   o.time_budget_ms = -1;
-  EXPECT_FALSE(o.Check(&error));
+  EXPECT_FALSE(o.Check().ok());
 }
 
 }  // namespace

@@ -157,15 +157,13 @@ TEST(StereoPose, JointLmBeatsInlierWeightedFusion) {
 }
 
 TEST(StereoPose, OptionsCheck) {
-  std::string error;
-  EXPECT_TRUE(StereoPoseOptions{}.Check(&error));
+  EXPECT_TRUE(StereoPoseOptions{}.Check().ok());
   StereoPoseOptions o;
   o.min_inliers = 3;
-  EXPECT_FALSE(o.Check(&error));
-  EXPECT_NE(error.find("min_inliers"), std::string::npos);
+  EXPECT_NE(o.Check().message().find("min_inliers"), std::string::npos);
   o = StereoPoseOptions{};
   o.camera.posit.epsilon_tolerance = 0;
-  EXPECT_FALSE(o.Check(&error));
+  EXPECT_FALSE(o.Check().ok());
 }
 
 }  // namespace

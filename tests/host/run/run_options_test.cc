@@ -28,8 +28,7 @@ TEST(RunOptions, Defaults) {
   EXPECT_EQ(o.max_frames, -1);
   EXPECT_EQ(o.seed, 1u);
   EXPECT_EQ(o.in_flight, 4);
-  std::string why;
-  EXPECT_TRUE(o.Check(&why));
+  EXPECT_TRUE(o.Check().ok());
 }
 
 TEST(RunOptions, ParsesAndMaps) {

@@ -1,4 +1,5 @@
 // Status values that cross module boundaries (no exceptions through graph nodes or Vulkan).
+// The base layer: kernels, engine, graph and host all use it; it depends on nothing.
 #pragma once
 #include <string>
 #include <utility>
