@@ -13,14 +13,14 @@ namespace gazeflow {
 
 // The graph calls prepare(n), then (after the kernel ran request->jobs on the images
 // {frame.right, frame.left}) finish(n), then prepare(n + 1): never concurrently, always in
-// frame order. `kernel` is shared with other sessions (thread-safe, see LockedKernel).
-// Exceptions are caught by the graph and stop the session with an error.
+// frame order. `kernel` is shared with other sessions (thread-safe, see LockedKernel). A
+// Status error (kernel, atlas) stops the session with that error, as does an exception.
 class FrameProcessor {
  public:
   virtual ~FrameProcessor() = default;
-  virtual void prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) = 0;
-  virtual FrameResult finish(const StereoFrame& frame, const TrackRequest& request,
-                             std::span<const NccResult> results) = 0;
+  virtual Status prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) = 0;
+  virtual Status finish(const StereoFrame& frame, NccKernel& kernel, const TrackRequest& request,
+                        std::span<const NccResult> results, FrameResult* result) = 0;
 };
 
 }  // namespace gazeflow

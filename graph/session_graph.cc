@@ -164,10 +164,14 @@ struct Session {
       std::get<0>(out).try_put(w);
       return;
     }
+    Status st;
     try {
-      spec.processor->prepare(w->frame, kernel, &w->request);
+      st = spec.processor->prepare(w->frame, kernel, &w->request);
     } catch (...) {
-      stop_processing(*w, "prepare: " + exception_text(std::current_exception()));
+      st = Status::Error(exception_text(std::current_exception()));
+    }
+    if (!st.ok()) {
+      stop_processing(*w, "prepare: " + st.message());
       std::get<0>(out).try_put(w);
       return;
     }
@@ -190,11 +194,13 @@ struct Session {
       if (!w->status.ok()) {
         stop_processing(*w, "NCC kernel: " + w->status.message());
       } else {
+        Status st;
         try {
-          w->result = spec.processor->finish(w->frame, w->request, w->kernel_results);
+          st = spec.processor->finish(w->frame, kernel, w->request, w->kernel_results, &w->result);
         } catch (...) {
-          stop_processing(*w, "finish: " + exception_text(std::current_exception()));
+          st = Status::Error(exception_text(std::current_exception()));
         }
+        if (!st.ok()) stop_processing(*w, "finish: " + st.message());
       }
     }
     // The images are not needed downstream: free them while the row waits for the sink.

@@ -12,12 +12,12 @@ class TrackerProcessor final : public FrameProcessor {
   static Status Create(const StereoRig& rig, const TrackerOptions& options,
                        std::unique_ptr<TrackerProcessor>* out);
 
-  void prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) override {
-    tracker_->prepare(frame, kernel, request);
+  Status prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) override {
+    return tracker_->prepare(frame, kernel, request);
   }
-  FrameResult finish(const StereoFrame& frame, const TrackRequest& request,
-                     std::span<const NccResult> results) override {
-    return tracker_->finish(frame, request, results);
+  Status finish(const StereoFrame& frame, NccKernel& kernel, const TrackRequest& request,
+                std::span<const NccResult> results, FrameResult* result) override {
+    return tracker_->finish(frame, kernel, request, results, result);
   }
 
   FaceTracker& tracker() { return *tracker_; }

@@ -177,9 +177,9 @@ void bench_tracking_only(benchmark::State& state) {
     const auto t0 = Clock::now();
     const Status s = graph.run();
     m.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    tracker->tracker().release(*kernels.ncc);
-    if (!s.ok()) {
-      state.SkipWithError(s.message().c_str());
+    const Status released = tracker->tracker().release(*kernels.ncc);
+    if (!s.ok() || !released.ok()) {
+      state.SkipWithError((s.ok() ? released : s).message().c_str());
       return;
     }
     m.frames = n;

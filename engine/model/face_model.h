@@ -17,10 +17,8 @@ namespace gazeflow {
 struct Texture {
   cv::Mat patch;                   // CV_8UC1 square, side = the largest NCC size
   Camera camera = Camera::kRight;  // the camera it was captured from
-  YawPitchRoll pose_at_capture;    // model rotation (relative to creation) at capture
   int frame = -1;                  // frame index of the capture
-  Pose right_from_model;           // model pose at capture: the source view of warping (§5.1.1)
-  int kernel_texture_id = -1;      // id in the NCC kernel's atlas; -1 = not uploaded
+  Pose right_from_model;           // model pose at capture: its view (§5.2), the source of warping (§5.1.1)
 };
 
 // Yaw range, degrees, over which a feature counts as visible (§4.2.1).

@@ -135,6 +135,7 @@ Status build_face_model(const StereoRig& rig, std::span<const ModelCandidate> ca
     tr.patch = c.right_patch.clone();
     tr.camera = Camera::kRight;
     tr.frame = frame;
+    tr.right_from_model = m.initial_pose();
     Texture tl = tr;
     tl.patch = c.left_patch.clone();
     tl.camera = Camera::kLeft;

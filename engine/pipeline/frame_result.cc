@@ -5,9 +5,10 @@ namespace gazeflow {
 
 const char* tracker_state_name(TrackerState s) {
   switch (s) {
-    case TrackerState::kSearching: return "searching";
+    case TrackerState::kInitialising: return "initialising";
     case TrackerState::kTracking: return "tracking";
     case TrackerState::kLost: return "lost";
+    case TrackerState::kReacquiring: return "re-acquiring";
   }
   return "?";
 }

@@ -7,10 +7,12 @@
 namespace gazeflow {
 
 enum class TrackerState {
-  kSearching,  // no model yet: looking for a frontal face to build one (§4.1)
-  kTracking,   // model tracked, pose produced
-  kLost,       // model exists but this frame gave no pose; re-acquiring
+  kInitialising,  // no model yet: looking for a frontal face to build one (§4.1)
+  kTracking,      // model tracked, pose produced
+  kLost,          // model exists but the last frames gave no pose: wider search near it
+  kReacquiring,   // lost for longer: searched at the views the model has textures for
 };
+inline constexpr int kTrackerStates = 4;
 
 const char* tracker_state_name(TrackerState s);
 
@@ -24,7 +26,7 @@ struct FrameResult {
   int n_features = 0;                   // features searched (visible model points x cameras)
   int n_inliers = 0;
   double reproj_px = 0;
-  TrackerState state = TrackerState::kSearching;
+  TrackerState state = TrackerState::kInitialising;
   bool model_created = false;           // this frame built a (new) model
 };
 

@@ -10,7 +10,7 @@
 #include "engine/geometry/triangulation.h"
 #include "engine/match/stereo_matcher.h"
 #include "engine/model/model_builder.h"
-#include "engine/pipeline/face_tracker.h"
+#include "engine/pipeline/tracker_options.h"
 
 namespace gazeflow {
 namespace {
@@ -53,15 +53,19 @@ const char* init_outcome_name(InitOutcome o) {
   return "?";
 }
 
-InitOutcome initialise_model(const StereoRig& rig, const TrackerOptions& o, FaceDetector& detector,
-                             const StereoFrame& frame, NccKernel& kernel, std::mt19937& rng,
-                             FaceModel* model) {
+Status initialise_model(const StereoRig& rig, const TrackerOptions& o, FaceDetector& detector,
+                        const StereoFrame& frame, NccKernel& kernel, std::mt19937& rng,
+                        FaceModel* model, InitOutcome* outcome) {
+  auto done = [&](InitOutcome why) {
+    *outcome = why;
+    return Status::Ok();
+  };
   auto boxes = detector.detect_stereo(frame.right, frame.left, o.face_widen_px);
-  if (!boxes) return InitOutcome::kNoFace;
+  if (!boxes) return done(InitOutcome::kNoFace);
   const std::vector<cv::Point2f> corners =
       grid_corners(frame.right, boxes->right, o.grid_cells, o.corners_per_cell);
   if (static_cast<int>(corners.size()) < o.min_corners_per_cell * o.grid_cells * o.grid_cells)
-    return InitOutcome::kFewCorners;
+    return done(InitOutcome::kFewCorners);
 
   // The match must fall in the left face box: the band is cut to it (§4.1.2).
   const cv::Rect left_box = boxes->left;
@@ -79,10 +83,12 @@ InitOutcome initialise_model(const StereoRig& rig, const TrackerOptions& o, Face
   mo.sizes = o.stereo_sizes;
   mo.min_size_score = o.stereo_threshold;
   std::vector<StereoMatch> matches;
-  if (!match_stereo(kernel, frame.right, frame.left, corners, forward, backward, mo, &matches).ok())
-    return InitOutcome::kFewMatches;
+  if (Status s = match_stereo(kernel, frame.right, frame.left, corners, forward, backward, mo,
+                              &matches);
+      !s.ok())
+    return Status::Error("model creation: " + s.message());
 
-  const int side = o.track_sizes.back();
+  const int side = o.track_sizes().back();
   std::vector<ModelCandidate> candidates;
   for (const StereoMatch& m : matches) {
     if (!m.accepted()) continue;
@@ -98,10 +104,12 @@ InitOutcome initialise_model(const StereoRig& rig, const TrackerOptions& o, Face
     if (c.right_patch.empty() || c.left_patch.empty()) continue;
     candidates.push_back(std::move(c));
   }
-  if (static_cast<int>(candidates.size()) < o.model.min_features) return InitOutcome::kFewMatches;
+  if (static_cast<int>(candidates.size()) < o.model.min_features)
+    return done(InitOutcome::kFewMatches);
   FaceModel built;
+  // build_face_model's errors are properties of the candidates (too few, no cylinder).
   if (!build_face_model(rig, candidates, frame.index, o.model, rng, &built).ok())
-    return InitOutcome::kModelRejected;
+    return done(InitOutcome::kModelRejected);
   // §4.1 assumes the driver looks at the rig. Viola-Jones also fires on heads turned by
   // 30-40 deg, and a model built there would carry that rotation as its reference. On a
   // turned head the facial features (what the detector boxes) move off the head's axis
@@ -110,15 +118,15 @@ InitOutcome initialise_model(const StereoRig& rig, const TrackerOptions& o, Face
   for (Camera cam : {Camera::kRight, Camera::kLeft}) {
     const cv::Rect& d = cam == Camera::kRight ? boxes->right_detected : boxes->left_detected;
     cv::Point2d axis_px;
-    if (!project(rig, cam, built.centre_in_cam, &axis_px)) return InitOutcome::kNotFrontal;
+    if (!project(rig, cam, built.centre_in_cam, &axis_px)) return done(InitOutcome::kNotFrontal);
     const double offset = std::abs(axis_px.x - (d.x + d.width / 2.0)) / d.width;
     // The left camera sees a frontal face (yaw 0 faces the right camera) turned by the
     // rig's convergence, so its limit is wider.
     if (offset > (cam == Camera::kRight ? o.max_axis_offset : o.max_axis_offset_left))
-      return InitOutcome::kNotFrontal;
+      return done(InitOutcome::kNotFrontal);
   }
   *model = std::move(built);
-  return InitOutcome::kOk;
+  return done(InitOutcome::kOk);
 }
 
 }  // namespace gazeflow

@@ -9,7 +9,7 @@ bool ProgressLine::stderr_is_tty() { return ::isatty(STDERR_FILENO) == 1; }
 
 int ProgressLine::add_session(int total_frames) {
   std::lock_guard<std::mutex> lock(mutex_);
-  sessions_.push_back({total_frames, 0, TrackerState::kSearching, false});
+  sessions_.push_back({total_frames, 0, TrackerState::kInitialising, false});
   return static_cast<int>(sessions_.size()) - 1;
 }
 
@@ -48,7 +48,7 @@ std::string ProgressLine::text() const {
 }
 
 std::string ProgressLine::text_locked() const {
-  int done = 0, total = 0, finished = 0, counts[3] = {0, 0, 0};
+  int done = 0, total = 0, finished = 0, counts[kTrackerStates] = {};
   bool known = true;
   for (const Session& s : sessions_) {
     done += s.done;
@@ -66,11 +66,12 @@ std::string ProgressLine::text_locked() const {
                   t > 0 ? done / t : 0.0, tracker_state_name(sessions_[0].state));
   } else {
     std::snprintf(buf, sizeof buf,
-                  "sessions %d/%zu done  frames %d%s  %.1f fps  tracking %d lost %d searching %d",
+                  "sessions %d/%zu done  frames %d%s  %.1f fps  tracking %d lost %d initialising %d",
                   finished, sessions_.size(), done, of_total.c_str(), t > 0 ? done / t : 0.0,
                   counts[static_cast<int>(TrackerState::kTracking)],
-                  counts[static_cast<int>(TrackerState::kLost)],
-                  counts[static_cast<int>(TrackerState::kSearching)]);
+                  counts[static_cast<int>(TrackerState::kLost)] +
+                      counts[static_cast<int>(TrackerState::kReacquiring)],
+                  counts[static_cast<int>(TrackerState::kInitialising)]);
   }
   return buf;
 }

@@ -36,7 +36,7 @@ class ProgressLine {
 
   struct Session {
     int total = -1, done = 0;
-    TrackerState state = TrackerState::kSearching;
+    TrackerState state = TrackerState::kInitialising;
     bool finished = false;
   };
   std::FILE* out_;

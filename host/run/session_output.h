@@ -33,7 +33,7 @@ class SessionOutput {
   PosesWriter writer_;
   int frames_ = 0, with_pose_ = 0;
   int init_frame_ = -1, after_init_ = 0, with_pose_after_init_ = 0;
-  TrackerState last_state_ = TrackerState::kSearching;
+  TrackerState last_state_ = TrackerState::kInitialising;
 };
 
 }  // namespace gazeflow

@@ -98,9 +98,9 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
 
   for (auto& rp : running) {
     Running& r = *rp;
-    r.processor->tracker().release(*kernels.ncc);
+    const Status released = r.processor->tracker().release(*kernels.ncc);
     SessionReport& rep = *r.report;
-    const TrackerStats& st = r.processor->tracker().stats();
+    const TrackerStats st = r.processor->tracker().stats();
     RunSummary& sum = rep.summary;
     sum.session = rep.session_dir;
     sum.init_frame = st.init_frame;
@@ -118,6 +118,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     sum.wall_s = r.has_started ? std::chrono::duration<double>(r.ended - r.started).count() : 0;
     sum.fps = sum.wall_s > 0 ? sum.frames / sum.wall_s : 0;
     if (!graph_status.ok() && r.end_status.ok()) r.end_status = graph_status;
+    if (!released.ok() && r.end_status.ok()) r.end_status = released;
     if (!r.end_status.ok()) sum.error = r.end_status.message();
 
     if (!sum.error.empty()) {

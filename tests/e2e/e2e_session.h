@@ -47,11 +47,15 @@ inline E2eRun run_scenario(const std::string& scenario, double seconds, int fram
     sim->render(f, &frame.left, &frame.right, &t);
     truth.push_back(t);
     TrackRequest req;
-    tracker->prepare(frame, *kernel, &req);
+    s = tracker->prepare(frame, *kernel, &req);
+    EXPECT_TRUE(s.ok()) << s.message();
     std::vector<NccResult> res(req.jobs.size());
     const std::vector<cv::Mat> images{frame.right, frame.left};
     EXPECT_TRUE(kernel->run(images, req.jobs, res).ok());
-    run.poses.push_back(to_pose_row(tracker->finish(frame, req, res)));
+    FrameResult r;
+    s = tracker->finish(frame, *kernel, req, res, &r);
+    EXPECT_TRUE(s.ok()) << s.message();
+    run.poses.push_back(to_pose_row(r));
   }
   run.stats = tracker->stats();
   s = evaluate_rows(truth, run.poses, run.stats.init_frame, EvalOptions{}, &run.report);

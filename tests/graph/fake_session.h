@@ -68,6 +68,7 @@ class FakeProcessor final : public FrameProcessor {
  public:
   struct Options {
     int throw_in_finish_at = -1;  // frame index whose finish throws
+    int error_in_prepare_at = -1;  // frame index whose prepare returns an error Status
     int bad_job_at = -1;          // frame index that asks for a texture the kernel lacks
     int ready_every = 0;          // every k-th frame needs no kernel work (has_ready)
     int finish_sleep_us = 0;
@@ -75,11 +76,17 @@ class FakeProcessor final : public FrameProcessor {
   FakeProcessor() = default;
   explicit FakeProcessor(Options o) : o_(o) {}
 
-  void prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* req) override {
+  Status prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* req) override {
     enter();
     if (frame.index != expected_ || awaiting_finish_) ++violations;
     awaiting_finish_ = true;
     *req = TrackRequest{};
+    if (frame.index == o_.error_in_prepare_at) {
+      ++expected_;
+      awaiting_finish_ = false;
+      leave();
+      return Status::Error("atlas full");
+    }
     if (texture_ < 0) {
       NccTexture t{frame.right(cv::Rect(center_.x - 12, center_.y - 12, 25, 25)).clone(), {11, 25}};
       if (!kernel.add_texture(t, &texture_).ok()) ++violations;
@@ -87,7 +94,7 @@ class FakeProcessor final : public FrameProcessor {
     if (o_.ready_every > 0 && frame.index % o_.ready_every == o_.ready_every - 1) {
       req->has_ready = true;
       req->ready.frame = frame.index;
-      req->ready.state = TrackerState::kSearching;
+      req->ready.state = TrackerState::kInitialising;
     } else {
       const cv::Rect win(center_.x - 8, center_.y - 8, 17, 17);
       const int tex = frame.index == o_.bad_job_at ? 987654 : texture_;
@@ -95,10 +102,11 @@ class FakeProcessor final : public FrameProcessor {
       req->jobs.push_back({1, tex, win + cv::Point(-4, 2)});
     }
     leave();
+    return Status::Ok();
   }
 
-  FrameResult finish(const StereoFrame& frame, const TrackRequest& req,
-                     std::span<const NccResult> results) override {
+  Status finish(const StereoFrame& frame, NccKernel&, const TrackRequest& req,
+                std::span<const NccResult> results, FrameResult* out) override {
     enter();
     if (frame.index != expected_ || !awaiting_finish_) ++violations;
     awaiting_finish_ = false;
@@ -106,10 +114,14 @@ class FakeProcessor final : public FrameProcessor {
     if (o_.finish_sleep_us) std::this_thread::sleep_for(std::chrono::microseconds(o_.finish_sleep_us));
     leave();
     if (frame.index == o_.throw_in_finish_at) throw std::runtime_error("fake tracker failure");
-    FrameResult r;
+    FrameResult& r = *out;
+    r = FrameResult{};
     r.frame = frame.index;
     r.time_s = frame.time_s;
-    if (req.has_ready) return req.ready;
+    if (req.has_ready) {
+      r = req.ready;
+      return Status::Ok();
+    }
     if (results.size() != req.jobs.size()) ++violations;
     r.success = results.size() == 2 && results[0].valid && results[1].valid;
     if (r.success) {
@@ -124,7 +136,7 @@ class FakeProcessor final : public FrameProcessor {
     }
     hash_ = std::fmod(hash_ * 1.618 + r.rotation.yaw_deg, 7.0);
     r.model_created = frame.index == 0;
-    return r;
+    return Status::Ok();
   }
 
   void release(NccKernel& kernel) {

@@ -228,6 +228,15 @@ TEST(SessionGraph, ProcessorExceptionStopsOnlyThatSession) {
   expect_frames_in_order(g.sessions[1], 16);
 }
 
+TEST(SessionGraph, ProcessorErrorStatusStopsOnlyThatSession) {
+  const GraphRun g = run_graph({setup(43, 16), setup(44, 16, -1, {.error_in_prepare_at = 6})}, {});
+  const SessionRun& bad = g.sessions[1];
+  EXPECT_EQ(bad.end.message(), "frame 6: prepare: atlas full");
+  expect_frames_in_order(bad, 6);
+  EXPECT_TRUE(g.sessions[0].end.ok());
+  expect_frames_in_order(g.sessions[0], 16);
+}
+
 TEST(SessionGraph, KernelErrorIsChargedToTheRequestThatCausedIt) {
   const std::vector<SessionSetup> setups{setup(51, 16), setup(52, 16, -1, {.bad_job_at = 4}), setup(53, 16)};
   const GraphRun g = run_graph(setups, {}, 2000);

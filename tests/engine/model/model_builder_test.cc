@@ -153,8 +153,9 @@ TEST(ModelBuilder, BuildsTheModelOfEq417To420) {
     EXPECT_NE(f->cluster[0].patch.data, c.right_patch.data);  // owned copies
     for (const Texture& t : f->cluster) {
       EXPECT_EQ(t.frame, 17);
-      EXPECT_EQ(t.kernel_texture_id, -1);
-      EXPECT_EQ(t.pose_at_capture.yaw_deg, 0);
+      // Captured at the creation pose: the view every later warp starts from.
+      EXPECT_EQ(t.right_from_model.R, model.initial_pose().R);
+      EXPECT_EQ(t.right_from_model.t, model.initial_pose().t);
     }
     int seen = 0;
     for (const Observation& o : k0.observations) {

@@ -130,7 +130,7 @@ TEST(ProgressLine, WritesInPlaceOnlyWhenEnabled) {
     ProgressLine p(mem, true);
     const int s = p.add_session(5);
     p.start();
-    p.update(s, 1, TrackerState::kSearching);
+    p.update(s, 1, TrackerState::kInitialising);
     p.session_done(s);
     p.finish();
   }
@@ -146,7 +146,7 @@ TEST(ProgressLine, WritesInPlaceOnlyWhenEnabled) {
     ProgressLine p(mem, false);
     const int s = p.add_session(5);
     p.start();
-    p.update(s, 1, TrackerState::kSearching);
+    p.update(s, 1, TrackerState::kInitialising);
     p.session_done(s);
     p.finish();
   }

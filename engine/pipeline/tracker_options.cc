@@ -1,0 +1,17 @@
+// TrackerOptions::Check.
+#include "engine/pipeline/tracker_options.h"
+
+namespace gazeflow {
+
+Status TrackerOptions::Check() const {
+  if (stereo_sizes.empty()) return Status::Error("stereo patch sizes must not be empty");
+  if (search_radius_px < 1 || reacquire_radius_factor < 1 || grid_cells < 1 ||
+      corners_per_cell < 1 || min_inliers < 4)
+    return Status::Error("search radius, grid and inlier minimum must be positive");
+  for (const Status& s : {textures.Check(), reregister.Check(), model.Check(), pose.Check(),
+                          state.Check()})
+    if (!s.ok()) return s;
+  return Status::Ok();
+}
+
+}  // namespace gazeflow

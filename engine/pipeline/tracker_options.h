@@ -1,0 +1,59 @@
+// Options of the per-session pose pipeline (FaceTracker): one struct per part, each with a
+// comment per field and Check().
+#pragma once
+#include <string>
+#include <vector>
+
+#include "base/status.h"
+#include "engine/model/model_builder.h"
+#include "engine/pipeline/tracking_state.h"
+#include "engine/pose/stereo_pose.h"
+#include "engine/track/reregisterer.h"
+#include "engine/track/texture_bank.h"
+
+namespace gazeflow {
+
+struct TrackerOptions {
+  // §4.1: Viola-Jones frontal face cascade (opencv-data).
+  std::string face_cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+  int face_widen_px = 50;              // Fig. 4.2: box widened outwards by 50 px
+  int detect_downscale = 2;            // run V&J on a 1/N image (speed)
+  // §4.1: Harris corners on a grid over the face.
+  int grid_cells = 6;                  // grid_cells x grid_cells over the widened box
+  int corners_per_cell = 5;            // at most
+  int min_corners_per_cell = 2;        // on average, else the frame is rejected
+  std::vector<int> stereo_sizes{25, 61, 91};  // §4.1.2 stereo matching sizes
+  float stereo_threshold = 0.5f;       // h_tc for stereo matching (eq. 4.9)
+  ModelBuilderOptions model;
+  // Frontality of a new model (§4.1: the driver looks at the rig): the model centre must
+  // project within this fraction of the face width from the detected face's centre.
+  double max_axis_offset = 0.08;       // right camera (the face looks at it)
+  double max_axis_offset_left = 0.3;   // left camera: ~0.15 for a frontal face at 15 deg
+
+  // §5.1 tracking: textures (sizes, warping, nearest views) and the search.
+  TextureBankOptions textures;
+  float track_threshold = 0.7f;        // h_tc for tracking (§5.1)
+  int search_radius_px = 16;           // tracking window: (2r+1)^2 candidates around the prediction
+  int reacquire_radius_factor = 3;     // windows this many times wider while lost
+  ReregisterOptions reregister;        // §5.2
+
+  // The joint stereo LM over both cameras' inliers: measured better than the thesis'
+  // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).
+  StereoPoseOptions pose = [] {
+    StereoPoseOptions o;
+    o.fusion = StereoFusion::kJointLm;
+    return o;
+  }();
+  int min_inliers = 12;                // fewer -> frame lost (success = 0)
+  // A pose this far (deg) from the constant-velocity prediction is a tracking failure, not
+  // a head movement: 30 fps heads turn < 200 deg/s (§7.4), so a few deg per frame.
+  double max_rotation_jump_deg = 20;
+  TrackingStateOptions state;          // loss, re-acquisition, re-initialisation
+  uint32_t seed = 1;                   // RANSAC and cylinder-fit RNG (deterministic)
+
+  // The tracking sizes (the textures' NCC sizes).
+  const std::vector<int>& track_sizes() const { return textures.sizes; }
+  Status Check() const;
+};
+
+}  // namespace gazeflow

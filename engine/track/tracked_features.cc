@@ -1,0 +1,47 @@
+// Best texture per feature and camera, threshold on every size, correspondences per camera.
+#include "engine/track/tracked_features.h"
+
+#include <algorithm>
+
+#include "engine/pose/camera_points.h"
+
+namespace gazeflow {
+
+TrackedFeatures collect_tracked_features(const StereoRig& rig, const FaceModel& model,
+                                         std::span<const TrackSlot> slots,
+                                         std::span<const NccResult> results, float threshold) {
+  TrackedFeatures out;
+  const int n_ids = model.features.empty() ? 0 : model.features.back().id + 1;
+  std::vector<const NccResult*> best(2 * n_ids, nullptr);
+  for (size_t i = 0; i < slots.size() && i < results.size(); ++i) {
+    const NccResult& r = results[i];
+    const int id = slots[i].feature_id;
+    if (!r.valid || id < 0 || id >= n_ids) continue;
+    const NccResult*& b = best[2 * id + static_cast<int>(slots[i].camera)];
+    if (!b || r.score > b->score) b = &r;
+  }
+  std::vector<char> tracked(n_ids, 0);
+  for (const Feature& f : model.features) {
+    for (int c = 0; c < 2; ++c) {
+      const NccResult* b = best[2 * f.id + c];
+      if (!b) continue;
+      bool ok = true;
+      for (int k = 0; k < b->n_sizes; ++k) ok &= b->size_scores[k] > threshold;  // eq. 4.9
+      if (!ok) continue;
+      out.camera[c].model_points.emplace_back(f.position[0], f.position[1], f.position[2]);
+      out.feature_ids[c].push_back(f.id);
+      out.pixels[c].emplace_back(b->subpixel.x, b->subpixel.y);
+      out.scores[c].push_back(b->score);
+      tracked[f.id] = 1;
+    }
+  }
+  for (int c = 0; c < 2; ++c) {
+    const CameraIntrinsics& K = intrinsics(rig, static_cast<Camera>(c));
+    out.camera[c].focal_px = focal_px(K);
+    out.camera[c].normalized_points = normalize_points(out.pixels[c], K);
+  }
+  out.n_features = static_cast<int>(std::count(tracked.begin(), tracked.end(), 1));
+  return out;
+}
+
+}  // namespace gazeflow
