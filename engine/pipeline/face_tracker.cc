@@ -26,6 +26,8 @@ FaceTracker::FaceTracker(const StereoRig& rig, const TrackerOptions& options)
       rng_(options.seed),
       bank_(rig, options.textures),
       reregisterer_(rig, options.reregister, options.track_sizes().back()),
+      extender_(rig, options.extension,
+                {options.stereo_sizes, options.stereo_threshold, options.track_sizes().back()}),
       state_(options.state) {}
 
 FaceTracker::~FaceTracker() = default;
@@ -40,6 +42,8 @@ TrackerStats FaceTracker::stats() const {
   s.frames = frames_;
   s.frames_with_pose = frames_with_pose_;
   s.last_init = last_init_;
+  s.extensions = extender_.extensions();
+  s.features = static_cast<int>(model_.features.size());
   return s;
 }
 
@@ -55,6 +59,7 @@ Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, 
   // The new model replaces the old one (and its atlas slots).
   if (Status s = bank_.load(m, kernel); !s.ok()) return s;
   model_ = std::move(m);
+  extender_.reset(model_);
   predictor_.reset(frame.index, model_.initial_pose());
   state_.model_built(frame.index);
   *built = true;
@@ -122,12 +127,24 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
   return add_jobs(req->predicted, radius, kernel, req);
 }
 
-Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel, const Pose& pose,
-                                 double confidence) {
+Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
+                                 const StereoPoseResult& pose) {
   std::vector<int> grown;
-  reregisterer_.update(frame, pose, confidence, &model_, &grown);
+  reregisterer_.update(frame, pose.right_from_model, pose.confidence, &model_, &grown);
   for (int id : grown)
     if (Status s = bank_.sync(*model_.find_feature(id), kernel); !s.ok()) return s;
+  // §5.4.1: too few features left in a camera -> new ones on the exposed side.
+  const int inliers[2] = {pose.used_right ? pose.right.num_inliers : 0,
+                          pose.used_left ? pose.left.num_inliers : 0};
+  if (extender_.wants_extension(pose.right_from_model, inliers, pose.mean_reproj_px)) {
+    if (Status s = extender_.extend(frame, pose.right_from_model, kernel, &model_,
+                                    &diagnostics_.extension);
+        !s.ok())
+      return s;
+    diagnostics_.extended = true;
+    for (int id : diagnostics_.extension.new_ids)
+      if (Status s = bank_.sync(*model_.find_feature(id), kernel); !s.ok()) return s;
+  }
   return Status::Ok();
 }
 
@@ -142,12 +159,15 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
   FrameResult out;
   out.frame = frame.index;
   out.time_s = frame.time_s;
-  const TrackedFeatures tracked =
+  diagnostics_ = FrameDiagnostics{};
+  diagnostics_.tracked =
       collect_tracked_features(rig_, model_, req.slots, results, options_.track_threshold);
+  const TrackedFeatures& tracked = diagnostics_.tracked;
   out.n_features = tracked.n_features;
 
-  const StereoPoseResult pose = estimate_stereo_pose(
-      rig_, tracked.camera[0], tracked.camera[1], options_.pose, rng_, &req.predicted);
+  diagnostics_.pose = estimate_stereo_pose(rig_, tracked.camera[0], tracked.camera[1],
+                                           options_.pose, rng_, &req.predicted);
+  const StereoPoseResult& pose = diagnostics_.pose;
   const bool plausible =
       pose.success && rotation_angle_deg(pose.right_from_model.R, req.predicted.R) <=
                           options_.max_rotation_jump_deg;
@@ -161,8 +181,7 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
     state_.pose_found();
     predictor_.add(frame.index, pose.right_from_model);
     ++frames_with_pose_;
-    if (Status s = update_model(frame, kernel, pose.right_from_model, pose.confidence); !s.ok())
-      return s;
+    if (Status s = update_model(frame, kernel, pose); !s.ok()) return s;
   } else {
     state_.pose_missed();
   }

@@ -23,12 +23,14 @@
 #include "base/status.h"
 #include "engine/geometry/stereo_rig.h"
 #include "engine/model/face_model.h"
+#include "engine/model/model_extender.h"
 #include "engine/pipeline/frame_result.h"
 #include "engine/pipeline/model_initialiser.h"
 #include "engine/pipeline/stereo_frame.h"
 #include "engine/pipeline/tracker_options.h"
 #include "engine/pipeline/tracking_state.h"
 #include "engine/pose/pose.h"
+#include "engine/pose/stereo_pose.h"
 #include "engine/track/pose_predictor.h"
 #include "engine/track/reregisterer.h"
 #include "engine/track/texture_bank.h"
@@ -53,7 +55,17 @@ struct TrackerStats {
   int losses = 0;           // tracking -> lost transitions
   int reacquired = 0;       // losses recovered with the same model (same rotation reference)
   int frames = 0, frames_with_pose = 0;
+  int extensions = 0;       // §5.4.1 extensions of the current model
+  int features = 0;         // features of the current model
   InitOutcome last_init = InitOutcome::kNoFace;  // why the last initialisation attempt ended
+};
+
+// What the last finish() saw, for tests and diagnostics.
+struct FrameDiagnostics {
+  TrackedFeatures tracked;  // correspondences per camera
+  StereoPoseResult pose;    // the robust pose (inlier masks per camera)
+  bool extended = false;    // the model was extended at this frame
+  ExtensionReport extension;
 };
 
 class FaceTracker {
@@ -71,6 +83,7 @@ class FaceTracker {
   TrackerStats stats() const;
   TrackerState state() const { return state_.state(); }
   const FaceModel* model() const { return state_.has_model() ? &model_ : nullptr; }
+  const FrameDiagnostics& diagnostics() const { return diagnostics_; }
 
  private:
   FaceTracker(const StereoRig& rig, const TrackerOptions& options);
@@ -78,9 +91,8 @@ class FaceTracker {
   Status try_initialise(const StereoFrame& frame, NccKernel& kernel, bool* built);
   // Jobs for every visible feature in both cameras around `pose`.
   Status add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* request);
-  // After a tracked pose: re-registering and its atlas uploads.
-  Status update_model(const StereoFrame& frame, NccKernel& kernel, const Pose& pose,
-                      double confidence);
+  // After a tracked pose: re-registering, model extension and their atlas uploads.
+  Status update_model(const StereoFrame& frame, NccKernel& kernel, const StereoPoseResult& pose);
 
   StereoRig rig_;
   TrackerOptions options_;
@@ -90,7 +102,9 @@ class FaceTracker {
   TextureBank bank_;
   PosePredictor predictor_;
   Reregisterer reregisterer_;
+  ModelExtender extender_;
   TrackingStateMachine state_;
+  FrameDiagnostics diagnostics_;
   int frames_ = 0, frames_with_pose_ = 0;
   InitOutcome last_init_ = InitOutcome::kNoFace;
 };

@@ -3,43 +3,16 @@
 
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 #include "engine/geometry/epipolar.h"
 #include "engine/geometry/projection.h"
 #include "engine/geometry/triangulation.h"
+#include "engine/match/grid_corners.h"
+#include "engine/match/patch.h"
 #include "engine/match/stereo_matcher.h"
 #include "engine/model/model_builder.h"
 #include "engine/pipeline/tracker_options.h"
 
 namespace gazeflow {
-namespace {
-
-// Harris corners on a regular grid over the face so features cover it evenly (§4.1.1).
-std::vector<cv::Point2f> grid_corners(const cv::Mat& img, const cv::Rect& box, int cells,
-                                      int per_cell) {
-  std::vector<cv::Point2f> out;
-  for (int gy = 0; gy < cells; ++gy) {
-    for (int gx = 0; gx < cells; ++gx) {
-      const cv::Rect cell(box.x + box.width * gx / cells, box.y + box.height * gy / cells,
-                          box.width / cells, box.height / cells);
-      if (cell.width < 8 || cell.height < 8) continue;
-      std::vector<cv::Point2f> pts;
-      cv::goodFeaturesToTrack(img(cell), pts, per_cell, 0.01, 5, cv::noArray(), 3, true, 0.04);
-      for (const auto& p : pts) out.emplace_back(p.x + cell.x, p.y + cell.y);
-    }
-  }
-  return out;
-}
-
-cv::Mat patch_at(const cv::Mat& img, const cv::Point2d& p, int side) {
-  const int h = side / 2;
-  const cv::Rect r(cvRound(p.x) - h, cvRound(p.y) - h, side, side);
-  if ((r & cv::Rect(0, 0, img.cols, img.rows)) != r) return {};
-  return img(r).clone();
-}
-
-}  // namespace
 
 const char* init_outcome_name(InitOutcome o) {
   switch (o) {
@@ -98,8 +71,8 @@ Status initialise_model(const StereoRig& rig, const TrackerOptions& o, FaceDetec
     c.X_right = X.X;
     c.right_px = m.src;
     c.left_px = m.dst;
-    c.right_patch = patch_at(frame.right, m.src, side);
-    c.left_patch = patch_at(frame.left, m.dst, side);
+    c.right_patch = cut_patch(frame.right, m.src, side);
+    c.left_patch = cut_patch(frame.left, m.dst, side);
     c.reprojection_px = X.max_error_px();
     if (c.right_patch.empty() || c.left_patch.empty()) continue;
     candidates.push_back(std::move(c));

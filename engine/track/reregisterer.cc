@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/geometry/projection.h"
+#include "engine/match/patch.h"
 #include "engine/track/view_direction.h"
 
 namespace gazeflow {
@@ -21,7 +22,6 @@ void Reregisterer::update(const StereoFrame& frame, const Pose& pose, double con
                           FaceModel* model, std::vector<int>* grown) const {
   grown->clear();
   if (confidence < options_.min_confidence) return;
-  const int side = patch_side_, h = side / 2;
   const double cos_limit = std::cos(options_.view_change_deg * M_PI / 180);
   const YawPitchRoll ypr = ypr_from_rotation(pose.R);
   for (Feature& f : model->features) {
@@ -35,11 +35,9 @@ void Reregisterer::update(const StereoFrame& frame, const Pose& pose, double con
       if (covered) continue;
       cv::Point2d px;
       if (!project(rig_, c, pose.apply(f.position), &px)) continue;
-      const cv::Mat& img = c == Camera::kRight ? frame.right : frame.left;
-      const cv::Rect r(cvRound(px.x) - h, cvRound(px.y) - h, side, side);
-      if ((r & cv::Rect(0, 0, img.cols, img.rows)) != r) continue;
       Texture t;
-      t.patch = img(r).clone();
+      t.patch = cut_patch(c == Camera::kRight ? frame.right : frame.left, px, patch_side_);
+      if (t.patch.empty()) continue;
       t.camera = c;
       t.frame = frame.index;
       t.right_from_model = pose;

@@ -1,0 +1,100 @@
+// Model extension with new feature points (§5.4.1): when too few model features are tracked
+// in a camera, new ones are detected on the newly exposed side of the face with the
+// initialisation's detector (grid Harris) and matcher (multisize stereo along the epipolar
+// band), filtered by face shape and size, and added in model coordinates through the
+// current pose, with their own occlusion limits (the model's half range around their own
+// azimuth), provenance and keyframe.
+//
+//   ModelExtender ext(rig, options, stereo);
+//   ext.reset(model);                                   // a new model
+//   if (ext.wants_extension(pose, inliers, reproj_px))
+//     ext.extend(frame, pose, kernel, &model, &report);  // then upload report.new_ids
+#pragma once
+#include <vector>
+
+#include "base/status.h"
+#include "engine/geometry/stereo_rig.h"
+#include "engine/match/stereo_matcher.h"
+#include "engine/model/face_model.h"
+#include "engine/pipeline/stereo_frame.h"
+#include "engine/pose/pose.h"
+#include "kernels/ncc.h"
+
+namespace gazeflow {
+
+struct ModelExtensionOptions {
+  bool enabled = true;
+  // §5.4.1: extend when the features tracked as inliers in a camera fall below this (the
+  // thesis: "usually 10").
+  int min_tracked = 10;
+  // ... and only from a pose whose inliers reproject within this (px, mean): new points
+  // inherit the pose's error (§5.4.1). The RANSAC confidence is not used: it also counts the
+  // outliers, which are many exactly when features run out.
+  double max_pose_reproj_px = 1.2;
+  // ... seen from at least min_view_step_deg away from the creation view and from every
+  // earlier extension's view (one extension per newly exposed side, not one per frame).
+  double min_view_step_deg = 10;
+  // The initialisation's detector over the search region (§4.1.1).
+  int grid_cells = 6;
+  int corners_per_cell = 5;
+  // Corners this close (px) to the projection of a feature the model already has are not
+  // new: the region left is the newly exposed side.
+  double min_corner_separation_px = 14;
+  // The search region: the model cylinder's surface facing the right camera within this
+  // view angle (deg), over the model's height range widened by height_margin_mm.
+  double max_view_angle_deg = 75;
+  double height_margin_mm = 15;
+  // Face shape and size (§4.2.1): new points lie this far from the model axis (mm), like the
+  // creation filter, reproject within max_reprojection_px and are at least
+  // min_point_separation_mm from every model point.
+  double min_axis_distance_mm = 50;
+  double max_axis_distance_mm = 120;
+  double max_reprojection_px = 2.0;
+  double min_point_separation_mm = 4;
+  int max_new_features = 40;  // per extension (the best-correlating ones)
+
+  Status Check() const;
+};
+
+// What one extension did, for summary.json and the tests.
+struct ExtensionReport {
+  int corners = 0;       // detected in the search region
+  int matched = 0;       // accepted by the stereo matcher
+  int rejected_shape = 0;  // triangulated but off the face (axis distance, height, facing)
+  std::vector<int> new_ids;  // the features added
+  int keyframe = -1;     // the keyframe holding their observations
+};
+
+// The stereo matcher's sizes, threshold and the texture side (creation's settings).
+struct StereoSettings {
+  std::vector<int> sizes{25, 61, 91};
+  float threshold = 0.5f;
+  int texture_side = 61;
+};
+
+class ModelExtender {
+ public:
+  ModelExtender(const StereoRig& rig, const ModelExtensionOptions& options,
+                const StereoSettings& stereo);
+
+  // A new model: its creation view is the first covered view.
+  void reset(const FaceModel& model);
+  // The §5.4.1 trigger, after a tracked frame: tracked_inliers[c] features of camera c.
+  bool wants_extension(const Pose& right_from_model, const int tracked_inliers[2],
+                       double mean_reproj_px) const;
+  // Detects, matches, filters and adds new features seen at `right_from_model` in `frame`;
+  // they get a keyframe of their own (both pixels of each). A Status error is a kernel
+  // failure; finding nothing new is a report with no ids.
+  Status extend(const StereoFrame& frame, const Pose& right_from_model, NccKernel& kernel,
+                FaceModel* model, ExtensionReport* report);
+
+  int extensions() const { return static_cast<int>(views_.size()) - 1; }
+
+ private:
+  StereoRig rig_;
+  ModelExtensionOptions options_;
+  StereoSettings stereo_;
+  std::vector<cv::Matx33d> views_;  // rotations of the creation and of every extension
+};
+
+}  // namespace gazeflow
