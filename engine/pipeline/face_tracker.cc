@@ -16,6 +16,7 @@ Status FaceTracker::Create(const StereoRig& rig, const TrackerOptions& options,
   if (Status s = FaceDetector::Create(options.face_cascade, options.detect_downscale, &t->detector_);
       !s.ok())
     return s;
+  if (Status s = BaScheduler::Create(rig, options.ba, &t->ba_); !s.ok()) return s;
   *out = std::move(t);
   return Status::Ok();
 }
@@ -44,6 +45,7 @@ TrackerStats FaceTracker::stats() const {
   s.last_init = last_init_;
   s.extensions = extender_.extensions();
   s.features = static_cast<int>(model_.features.size());
+  s.ba = ba_->stats();
   return s;
 }
 
@@ -60,6 +62,7 @@ Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, 
   if (Status s = bank_.load(m, kernel); !s.ok()) return s;
   model_ = std::move(m);
   extender_.reset(model_);
+  ba_->reset();
   predictor_.reset(frame.index, model_.initial_pose());
   state_.model_built(frame.index);
   *built = true;
@@ -117,6 +120,9 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
       return Status::Ok();
     }
   }
+  // §5.4.2: a bundle adjustment due at this frame corrects the model before it is used.
+  bool applied;
+  if (Status s = ba_->apply_due(frame.index, &model_, &applied); !s.ok()) return s;
   req->reacquire = state_.state() == TrackerState::kLost ||
                    state_.state() == TrackerState::kReacquiring;
   req->predicted = req->reacquire
@@ -145,6 +151,8 @@ Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
     for (int id : diagnostics_.extension.new_ids)
       if (Status s = bank_.sync(*model_.find_feature(id), kernel); !s.ok()) return s;
   }
+  ba_->after_frame(frame.index, diagnostics_.tracked, pose,
+                   diagnostics_.extended ? diagnostics_.extension.keyframe : -1, &model_);
   return Status::Ok();
 }
 

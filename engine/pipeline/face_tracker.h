@@ -24,6 +24,8 @@
 #include "engine/geometry/stereo_rig.h"
 #include "engine/model/face_model.h"
 #include "engine/model/model_extender.h"
+#include "engine/pipeline/ba_scheduler.h"
+#include "engine/pipeline/background_job.h"
 #include "engine/pipeline/frame_result.h"
 #include "engine/pipeline/model_initialiser.h"
 #include "engine/pipeline/stereo_frame.h"
@@ -57,6 +59,7 @@ struct TrackerStats {
   int frames = 0, frames_with_pose = 0;
   int extensions = 0;       // §5.4.1 extensions of the current model
   int features = 0;         // features of the current model
+  BaStats ba;               // §5.4.2 runs of the current model
   InitOutcome last_init = InitOutcome::kNoFace;  // why the last initialisation attempt ended
 };
 
@@ -79,6 +82,9 @@ class FaceTracker {
                 std::span<const NccResult> results, FrameResult* result);
   // Removes this tracker's textures from the kernel atlas.
   Status release(NccKernel& kernel);
+  // Work submitted by the last finish() to run off the frame path (bundle adjustment); null
+  // when none. If nobody runs it, the tracker does when it needs the result.
+  std::shared_ptr<BackgroundJob> take_background_job() { return ba_->take_job(); }
 
   TrackerStats stats() const;
   TrackerState state() const { return state_.state(); }
@@ -103,6 +109,7 @@ class FaceTracker {
   PosePredictor predictor_;
   Reregisterer reregisterer_;
   ModelExtender extender_;
+  std::unique_ptr<BaScheduler> ba_;
   TrackingStateMachine state_;
   FrameDiagnostics diagnostics_;
   int frames_ = 0, frames_with_pose_ = 0;

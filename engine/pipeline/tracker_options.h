@@ -7,6 +7,7 @@
 #include "base/status.h"
 #include "engine/model/model_builder.h"
 #include "engine/model/model_extender.h"
+#include "engine/pipeline/ba_scheduler.h"
 #include "engine/pipeline/tracking_state.h"
 #include "engine/pose/stereo_pose.h"
 #include "engine/track/reregisterer.h"
@@ -38,6 +39,7 @@ struct TrackerOptions {
   int reacquire_radius_factor = 3;     // windows this many times wider while lost
   ReregisterOptions reregister;        // §5.2
   ModelExtensionOptions extension;     // §5.4.1
+  BaScheduleOptions ba;                // §5.4.2, off the frame path
 
   // The joint stereo LM over both cameras' inliers: measured better than the thesis'
   // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).
