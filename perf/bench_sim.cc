@@ -1,5 +1,6 @@
 // Simulator speed: one stereo frame at the thesis resolution (1392x1040) on one core, for a
-// still head, a turning head (motion blur sub-poses) and the night scenario with a hand.
+// still head, a turning head (motion blur sub-poses), driving, and talking (driving's motion
+// plus the deformed face).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -39,11 +40,13 @@ void BM_StillFace(benchmark::State& s) { render_frames(s, "yaw_sweep", 0, 30); }
 void BM_YawSweepTurning(benchmark::State& s) { render_frames(s, "yaw_sweep", 60, 200); }
 void BM_FastTurns(benchmark::State& s) { render_frames(s, "fast", 40, 200); }
 void BM_Driving(benchmark::State& s) { render_frames(s, "driving", 40, 400); }
+void BM_Talking(benchmark::State& s) { render_frames(s, "talking", 40, 400); }
 
 BENCHMARK(BM_StillFace)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_YawSweepTurning)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_FastTurns)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Driving)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Talking)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 

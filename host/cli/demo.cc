@@ -20,7 +20,9 @@ const char* const kUsage =
     "Renders a simulated stereo session (default: 10 s of `driving`) into DIR/session,\n"
     "tracks it into DIR/out (poses.csv, summary.json) and scores it against the ground\n"
     "truth (DIR/out/eval.json), printing the thesis' Table 7.1 layout. DIR defaults to\n"
-    "./gazeflow-demo. Scenarios: yaw_sweep, pitch_roll, driving, night, fast.\n";
+    "./gazeflow-demo. Scenarios (full lengths; the demo renders --seconds of them):\n"
+    "yaw_sweep (12 s), pitch_roll (12 s), driving (30 s), night (30 s), fast (10 s),\n"
+    "talking (30 s), pitch_wide (15 s), sweep_repeat (30 s).\n";
 
 int run_demo(int argc, char** argv) {
   Args args({"dir", "scenario", "seconds", "seed", "backend", "pose"}, {});

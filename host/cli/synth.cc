@@ -16,7 +16,10 @@ const char* const kUsage =
     "Renders a stereo driver session: DIR/rig.yml, DIR/left/000000.png..., DIR/right/...,\n"
     "DIR/zones.yml and DIR/truth.csv (exact head pose, gaze, eyelids, zone, occlusion).\n"
     "\n"
-    "scenarios: yaw_sweep (12 s), pitch_roll (12 s), driving (30 s), night (30 s), fast (10 s)\n"
+    "scenarios: yaw_sweep (12 s), pitch_roll (12 s), driving (30 s), night (30 s), fast (10 s),\n"
+    "           talking (30 s: driving on a phone call, the face talks, smiles, raises brows),\n"
+    "           pitch_wide (15 s: pitch +-45, then yaw +-60 with pitch +-30),\n"
+    "           sweep_repeat (30 s: three yaw sweeps +-90 with frontal holds)\n"
     "\n"
     "options:\n"
     "  --scenario NAME      scenario to render (required)\n"
@@ -34,12 +37,14 @@ const char* const kUsage =
     "  --noise SCALE        sensor noise scale, 0 = none (default 1)\n"
     "  --exposure MS        exposure time for motion blur (default 8, night 16)\n"
     "  --aperture MM        lens aperture for defocus, 0 = none (default 4)\n"
-    "  --face PATH          face photo, or 'procedural' (default: skimage astronaut.png)\n";
+    "  --face PATH          face photo, or 'procedural' (default: skimage astronaut.png)\n"
+    "  --expressions SCALE  facial expression amplitudes (jaw, smile, brows), 0 = rigid\n"
+    "                       face, up to 2 (default 1; only talking has expressions)\n";
 
 int run_synth(int argc, char** argv) {
   Args args({"scenario", "out", "seconds", "seed", "baseline", "convergence", "width", "height",
              "focal", "distortion", "distance", "fps", "brightness", "noise", "exposure",
-             "aperture", "face"},
+             "aperture", "face", "expressions"},
             {});
   if (!args.parse(argc, argv)) {
     std::fprintf(stderr, "gazeflow synth: %s (see --help)\n", args.error().c_str());
@@ -72,7 +77,8 @@ int run_synth(int argc, char** argv) {
                   args.get_double("fps", &o.fps) && args.get_double("brightness", &o.brightness) &&
                   args.get_double("noise", &o.noise) &&
                   args.get_double("exposure", &o.exposure_ms) &&
-                  args.get_double("aperture", &o.aperture_mm);
+                  args.get_double("aperture", &o.aperture_mm) &&
+                  args.get_double("expressions", &o.expressions);
   if (!ok) {
     std::fprintf(stderr, "gazeflow synth: %s\n", args.error().c_str());
     return 2;

@@ -1,6 +1,7 @@
 // Where the facial features sit in the head frame (mm; x right as seen by the camera, i.e. the
 // subject's left; y down; the face looks towards -z) and the eyelid aperture shape, shared by
-// the geometry (head_model), the photo alignment (face_photo) and the shading.
+// the geometry (head_model), the photo alignment (face_photo), the shading and the
+// expression weights (expression).
 #pragma once
 #include <cmath>
 
@@ -14,9 +15,12 @@ constexpr double kPupilRadius = 2.4;  // dilated: low light (§1.5)
 constexpr double kApertureHalfWidth = 14;
 constexpr double kUpperLid = 5.5;     // upper lid height above the eye centre when open
 constexpr double kLowerLid = 4.0;     // lower lid depth below the eye centre
+constexpr double kBrowX = 29;         // brow centres
 constexpr double kBrowY = -27;
 constexpr double kNoseTipY = 23;
-constexpr double kMouthY = 50;
+constexpr double kCheekX = 44, kCheekY = 14;  // cheek centres, below the cheekbones
+constexpr double kMouthY = 50;        // mouth line
+constexpr double kMouthCornerX = 22;
 constexpr double kChinY = 96;
 
 // Lid curves at eye-local dx (head-frame mm from the eye centre), y down: the aperture is

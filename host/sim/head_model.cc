@@ -156,6 +156,7 @@ HeadModel::HeadModel(const FacePhoto* photo) {
   append(&ph, linspace_step(58 * kDeg, 90 * kDeg, 3 * kDeg));
   mesh_ = make_grid_mesh(th, ph, [this](double t, double p) { return surface_point(t, p); },
                          kAtlasW, kAtlasH);
+  expressions_ = std::make_unique<ExpressionRig>(mesh_);
   bake_albedo(photo);
 
   auto add = [&](const char* name, const cv::Vec3d& p) { landmarks_.push_back({name, p}); };
@@ -168,12 +169,12 @@ HeadModel::HeadModel(const FacePhoto* photo) {
   add("eye_right_inner", front_point(-(kEyeX - kApertureHalfWidth), kEyeY));
   add("eye_left_inner", front_point(kEyeX - kApertureHalfWidth, kEyeY));
   add("eye_left_outer", front_point(kEyeX + kApertureHalfWidth, kEyeY));
-  add("brow_right", front_point(-29, kBrowY));
-  add("brow_left", front_point(29, kBrowY));
-  add("cheek_right", front_point(-44, 14));
-  add("cheek_left", front_point(44, 14));
-  add("mouth_right", front_point(-22, kMouthY));
-  add("mouth_left", front_point(22, kMouthY));
+  add("brow_right", front_point(-kBrowX, kBrowY));
+  add("brow_left", front_point(kBrowX, kBrowY));
+  add("cheek_right", front_point(-kCheekX, kCheekY));
+  add("cheek_left", front_point(kCheekX, kCheekY));
+  add("mouth_right", front_point(-kMouthCornerX, kMouthY));
+  add("mouth_left", front_point(kMouthCornerX, kMouthY));
   add("chin", front_point(0, kChinY - 8));
   add("forehead", front_point(0, -62));
   add("ear_right", surface_point(-kEarTheta, kEarPhi));

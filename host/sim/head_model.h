@@ -1,8 +1,9 @@
 // The 3D head: a superellipsoid skull carrying a facial relief heightfield (brow ridge, eye
 // sockets, nose with alae, cheekbones, lips, chin), eyeballs, ears and a hair layer, as one
 // star-shaped (theta, phi) triangle mesh; plus its albedo atlas baked from the face photo
-// (frontal projection) blended into procedural skin and hair. Head frame: origin at the head
-// centre, x right (camera view), y down, the face looking towards -z (FORMATS.md).
+// (frontal projection) blended into procedural skin and hair; and the expression rig that
+// deforms the mesh (expression.h). Head frame: origin at the head centre, x right (camera
+// view), y down, the face looking towards -z (FORMATS.md).
 #pragma once
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "host/sim/expression.h"
 #include "host/sim/face_photo.h"
 #include "host/sim/mesh.h"
 
@@ -25,7 +27,9 @@ class HeadModel {
   // `photo` null: the procedural face (fallback when the photo is absent).
   explicit HeadModel(const FacePhoto* photo);
 
-  const Mesh& mesh() const { return mesh_; }
+  const Mesh& mesh() const { return mesh_; }  // neutral expression
+  // Deforms mesh() by an expression (talking, smiling, raised brows).
+  const ExpressionRig& expressions() const { return *expressions_; }
   const cv::Mat& albedo() const { return albedo_; }  // CV_32F atlas over (theta, phi)
   bool photo_textured() const { return photo_textured_; }
 
@@ -53,6 +57,7 @@ class HeadModel {
   void bake_albedo(const FacePhoto* photo);
 
   Mesh mesh_;
+  std::unique_ptr<ExpressionRig> expressions_;
   cv::Mat albedo_;
   bool photo_textured_ = false;
   cv::Vec3d eye_r_, eye_l_;

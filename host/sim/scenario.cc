@@ -31,10 +31,21 @@ Status Scenario::Create(const SimOptions& o, const std::vector<Zone>& zones,
   const std::string& n = o.scenario;
   if (n == "yaw_sweep" || n == "pitch_roll") {
     sc->build_sweeps(n, o.seconds > 0 ? o.seconds : 12, &rng);
+  } else if (n == "pitch_wide") {
+    sc->build_sweeps(n, o.seconds > 0 ? o.seconds : 15, &rng);
+  } else if (n == "sweep_repeat") {
+    sc->build_sweeps(n, o.seconds > 0 ? o.seconds : 30, &rng);
   } else if (n == "fast") {
     sc->build_fast(o.seconds > 0 ? o.seconds : 10, &rng);
-  } else if (n == "driving" || n == "night") {
+  } else if (n == "driving" || n == "night" || n == "talking") {
     sc->build_driving(o.seconds > 0 ? o.seconds : 30, n == "night", zones, &rng);
+    if (n == "talking") {
+      // The face has its own stream, so `talking` moves the head exactly as `driving` does
+      // for the same seed: the two differ only by the expressions.
+      std::seed_seq seq{o.seed, 0x7A1Cu};
+      std::mt19937 face_rng(seq);
+      sc->add_phone_call(sc->duration_, &face_rng);
+    }
   } else {
     return Status::Error("unknown scenario '" + n + "'");
   }
@@ -43,6 +54,7 @@ Status Scenario::Create(const SimOptions& o, const std::vector<Zone>& zones,
     sc->sun_ = Track(n == "night" ? 0.0 : 0.2);
   }
   if (!o.occluders) sc->hands_.clear();
+  sc->expression_scale_ = o.expressions;
   *out = std::move(sc);
   return Status::Ok();
 }
@@ -86,12 +98,35 @@ void Scenario::add_hand_pass(double t0, double duration, std::mt19937* rng) {
 
 void Scenario::build_sweeps(const std::string& name, double seconds, std::mt19937* rng) {
   duration_ = seconds;
-  const double k = (seconds - kFrontal) / (12.0 - kFrontal);  // time scale of the schedule
+  // The schedules below are written for their default lengths and stretched to `seconds`.
+  const double nominal = name == "pitch_wide" ? 15.0 : name == "sweep_repeat" ? 30.0 : 12.0;
+  const double k = (seconds - kFrontal) / (nominal - kFrontal);  // time scale of the schedule
   auto at = [&](double t) { return kFrontal + (t - kFrontal) * k; };
   if (name == "yaw_sweep") {
     yaw_.move(at(1.2), 3.0 * k, 90);
     yaw_.move(at(4.6), 5.0 * k, -90);
     yaw_.move(at(10.0), 1.8 * k, 0);
+  } else if (name == "sweep_repeat") {
+    // Each sweep ends frontal and is followed by a 2 s hold: the drift a tracker accumulates
+    // over a sweep shows as a pose error at the held frontal face.
+    for (int i = 0; i < 3; ++i) {
+      const double t0 = 1.2 + i * 9.7;
+      yaw_.move(at(t0), 2.0 * k, 90);
+      yaw_.move(at(t0 + 2.25), 3.4 * k, -90);
+      yaw_.move(at(t0 + 5.9), 1.8 * k, 0);
+    }
+  } else if (name == "pitch_wide") {
+    // Positive pitch looks down (FORMATS.md: R = Ry Rx Rz, y down), as in pitch_roll.
+    pitch_.move(at(1.2), 1.5 * k, 45);
+    pitch_.move(at(3.0), 2.4 * k, -45);
+    pitch_.move(at(5.7), 1.1 * k, 0);
+    // Then the four corners of yaw +-60 x pitch +-30, and back to frontal.
+    const double corners[][4] = {{7.0, 1.2, 60, 30},   {8.4, 1.9, -60, -30}, {10.5, 0.9, -60, 30},
+                                 {11.6, 1.9, 60, -30}, {13.7, 1.0, 0, 0}};
+    for (const auto& c : corners) {
+      yaw_.move(at(c[0]), c[1] * k, c[2]);
+      pitch_.move(at(c[0]), c[1] * k, c[3]);
+    }
   } else {
     pitch_.move(at(1.2), 1.6 * k, 30);
     pitch_.move(at(3.0), 2.4 * k, -30);
@@ -110,6 +145,37 @@ void Scenario::build_sweeps(const std::string& name, double seconds, std::mt1993
   add_sway(0.3, rng);
   add_blinks(0.25, seconds, 0.0, rng);
   sun_ = Track(0.2);
+}
+
+void Scenario::add_phone_call(double seconds, std::mt19937* rng) {
+  // A hands-free call (§7.4, table 7.3; figure 7.14 shows the deformation talking causes):
+  // talking spells of 1.5-5 s alternate with listening pauses. In a spell every syllable
+  // opens the jaw (amplitude 0.2-0.8) and nearly closes it again, 3-6 syllables a second,
+  // with short gaps between words.
+  double t = kFrontal + uniform(rng, 0.3, 1.0);
+  while (t < seconds - 0.5) {
+    const double spell_end = std::min(seconds - 0.3, t + uniform(rng, 1.5, 5.0));
+    const double rate = uniform(rng, 3.0, 6.0);
+    while (t < spell_end) {
+      const double period = 1.0 / std::clamp(rate * uniform(rng, 0.85, 1.15), 3.0, 6.0);
+      jaw_.move(t, 0.45 * period, uniform(rng, 0.2, 0.8));
+      jaw_.move(t + 0.45 * period, 0.55 * period, uniform(rng, 0.0, 0.06));
+      t += period;
+      if (uniform(rng, 0, 1) < 0.12) t += uniform(rng, 0.12, 0.35);
+    }
+    jaw_.move(t, 0.15, 0);
+    t += uniform(rng, 0.6, 2.5);
+  }
+  // Smiles and raised brows of 0.5-2 s (onset and release included), now and then.
+  auto events = [&](Track* tr, double first, double gap_lo, double gap_hi, double amp_lo) {
+    for (double t0 = kFrontal + first; t0 < seconds - 2.2; t0 += uniform(rng, gap_lo, gap_hi)) {
+      const double d = uniform(rng, 0.5, 2.0), ramp = std::min(0.3, d / 3);
+      tr->move(t0, ramp, uniform(rng, amp_lo, 1.0));
+      tr->move(t0 + d - ramp, ramp, 0);
+    }
+  };
+  events(&smile_, uniform(rng, 1.0, 4.0), 3.0, 8.0, 0.4);
+  events(&brow_, uniform(rng, 2.0, 5.0), 4.0, 9.0, 0.5);
 }
 
 void Scenario::build_fast(double seconds, std::mt19937* rng) {
@@ -277,6 +343,9 @@ SceneState Scenario::at(double t) const {
   }
   s.ir_gain = ir_.at(t);
   s.sun_gain = sun_.at(t);
+  s.expression.jaw_open = expression_scale_ * jaw_.at(t);
+  s.expression.smile = expression_scale_ * smile_.at(t);
+  s.expression.brow_raise = expression_scale_ * brow_.at(t);
   return s;
 }
 

@@ -1,13 +1,19 @@
-// Scenarios: seeded, smooth time lines of head pose, eye rotation, eyelids, occluding hands
-// and illumination. Every scenario opens with ~1 s of the frontal face looking at the right
-// camera (yaw = pitch = roll = 0), when a tracker builds its model (§4, FORMATS.md).
-//   yaw_sweep   head yaw to +90, across to -90 and back (12 s)
-//   pitch_roll  pitch down/up +-30, then roll +-30 (12 s)
-//   driving     glances between road, mirrors, dashboard, GPS, phone and tachograph with
-//               head-eye coordination, saccades, blinks, head translation, sunlight (30 s)
-//   night       driving in very low light, headlight flashes, hands over the face,
-//               drowsy half-closed eyes (30 s)
-//   fast        head turns up to 200 deg/s (10 s)
+// Scenarios: seeded, smooth time lines of head pose, eye rotation, eyelids, facial
+// expressions, occluding hands and illumination. Every scenario opens with ~1 s of the
+// neutral frontal face looking at the right camera (yaw = pitch = roll = 0), when a tracker
+// builds its model (§4, FORMATS.md).
+//   yaw_sweep     head yaw to +90, across to -90 and back (12 s)
+//   pitch_roll    pitch down/up +-30, then roll +-30 (12 s)
+//   driving       glances between road, mirrors, dashboard, GPS, phone and tachograph with
+//                 head-eye coordination, saccades, blinks, head translation, sunlight (30 s)
+//   night         driving in very low light, headlight flashes, hands over the face,
+//                 drowsy half-closed eyes (30 s)
+//   fast          head turns up to 200 deg/s (10 s)
+//   talking       driving (the same head, gaze and light for the same seed) on a phone call:
+//                 talking spells (jaw at 3-6 syllables/s), smiles, raised brows (30 s)
+//   pitch_wide    pitch down to +45 and up to -45, then the four corners of yaw +-60 with
+//                 pitch +-30, back to frontal (15 s)
+//   sweep_repeat  three yaw sweeps +90 / -90 / 0 with 2 s frontal holds between (30 s)
 #pragma once
 #include <memory>
 #include <random>
@@ -18,6 +24,7 @@
 
 #include "engine/gaze/zones.h"
 #include "engine/geometry/rotation.h"
+#include "host/sim/expression.h"
 #include "host/sim/motion.h"
 #include "host/sim/sim_options.h"
 #include "base/status.h"
@@ -35,6 +42,7 @@ struct SceneState {
   cv::Vec3d hand_t{0, 0, 0};
   double ir_gain = 1;   // IR illuminator power (relative)
   double sun_gain = 0;  // directional ambient light (relative)
+  Expression expression;  // already scaled by SimOptions::expressions
 };
 
 class Scenario {
@@ -58,6 +66,7 @@ class Scenario {
   void add_sway(double scale, std::mt19937* rng);
   void add_blinks(double rate_hz, double t_end, double long_fraction, std::mt19937* rng);
   void add_hand_pass(double t0, double duration, std::mt19937* rng);
+  void add_phone_call(double seconds, std::mt19937* rng);
 
   double duration_ = 12, brightness_ = 80, exposure_ms_ = 8;
   cv::Vec3d head0_{0, 0, 750}, gaze_origin_{0, 0, 0}, sun_dir_{0.6, -0.5, -0.62};
@@ -73,6 +82,8 @@ class Scenario {
   };
   std::vector<HandPass> hands_;
   Track ir_{1.0}, sun_{0.0};
+  Track jaw_, smile_, brow_;  // expression parameters before the scale
+  double expression_scale_ = 1;
 };
 
 }  // namespace gazeflow

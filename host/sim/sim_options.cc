@@ -8,17 +8,21 @@ namespace gazeflow {
 
 const std::vector<std::string>& sim_scenario_names() {
   static const std::vector<std::string> names = {"yaw_sweep", "pitch_roll", "driving", "night",
-                                                 "fast"};
+                                                 "fast",      "talking",    "pitch_wide",
+                                                 "sweep_repeat"};
   return names;
 }
 
 Status SimOptions::Check() const {
   const auto& names = sim_scenario_names();
-  if (std::find(names.begin(), names.end(), scenario) == names.end())
-    return Status::Error("unknown scenario '" + scenario +
-                         "' (yaw_sweep, pitch_roll, driving, night, fast)");
+  if (std::find(names.begin(), names.end(), scenario) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    return Status::Error("unknown scenario '" + scenario + "' (" + list + ")");
+  }
   auto bad = [](const std::string& what) { return Status::Error(what); };
   if (!(seconds >= 0 && seconds <= 3600)) return bad("seconds must be in [0, 3600]");
+  if (!(expressions >= 0 && expressions <= 2)) return bad("expression scale must be in [0, 2]");
   if (seconds > 0 && seconds < 1.5) return bad("seconds must be at least 1.5 (1 s frontal start)");
   if (width < 64 || height < 48 || width > 8192 || height > 8192)
     return bad("image size must be between 64x48 and 8192x8192");

@@ -12,10 +12,14 @@
 namespace gazeflow {
 
 struct SimOptions {
-  // Scenario: yaw_sweep, pitch_roll, driving, night, fast (see scenario.h).
+  // Scenario: yaw_sweep, pitch_roll, driving, night, fast, talking, pitch_wide, sweep_repeat
+  // (see scenario.h).
   std::string scenario = "driving";
   double seconds = 0;     // session length; 0 = the scenario's default
   uint32_t seed = 1;      // every random choice derives from it (std::mt19937)
+  // Scale of every facial expression amplitude (jaw, smile, brows; only `talking` has any):
+  // 0 = a rigid face, 1 = nominal, up to 2 = exaggerated.
+  double expressions = 1;
 
   // Rig (§7.1): two 1392x1040 grey cameras at 30 fps, 9 mm lenses (f ~ 1400 px), 200 mm
   // baseline, optical axes converging at 15 deg; the right camera is the reference frame.

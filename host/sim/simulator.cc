@@ -117,7 +117,7 @@ Status Simulator::init() {
   cv::Mat grey;
   SceneState s0 = scenario_->at(0);
   s0.hand = false;
-  render_camera(0, {s0}, 1.0, &grey);
+  render_camera(0, {s0}, head_meshes({s0}), 1.0, &grey);
   double sum = 0;
   int n = 0;
   const VisBuffer& v = last_vis_[0];
@@ -154,6 +154,12 @@ std::vector<SceneState> Simulator::exposure_states(double t) const {
   if (a.hand || b.hand) motion_mm = std::max(motion_mm, cv::norm(a.hand_t - b.hand_t));
   const double eye_mm = std::hypot(a.eye_yaw_deg - b.eye_yaw_deg, a.eye_pitch_deg - b.eye_pitch_deg) *
                         M_PI / 180 * 12;
+  // Skin moved by the expression (the amplitudes at parameter 1, expression.h).
+  const Expression& ea = a.expression;
+  const Expression& eb = b.expression;
+  motion_mm = std::max(motion_mm, std::abs(ea.jaw_open - eb.jaw_open) * kJawOpenChinMm +
+                                      std::abs(ea.smile - eb.smile) * kSmileCornerMm +
+                                      std::abs(ea.brow_raise - eb.brow_raise) * kBrowRaiseMm);
   const double px = std::max(motion_mm, eye_mm) * options_.focal_px / z;
   const int n = std::clamp(1 + 2 * static_cast<int>(px / 4.0), 1, 7);
   if (n == 1) return {mid};
@@ -165,7 +171,24 @@ std::vector<SceneState> Simulator::exposure_states(double t) const {
   return subs;
 }
 
-void Simulator::render_camera(int c, const std::vector<SceneState>& subs, double gain,
+std::vector<const Mesh*> Simulator::head_meshes(const std::vector<SceneState>& subs) {
+  std::vector<const Mesh*> meshes;
+  for (size_t k = 0; k < subs.size(); ++k) {
+    // The neutral face renders the shared mesh itself: scenarios without expressions render
+    // exactly as they did before expressions existed.
+    if (subs[k].expression.neutral()) {
+      meshes.push_back(&head_->mesh());
+      continue;
+    }
+    while (expression_meshes_.size() <= k) expression_meshes_.push_back(head_->mesh());
+    head_->expressions().apply(subs[k].expression, &expression_meshes_[k]);
+    meshes.push_back(&expression_meshes_[k]);
+  }
+  return meshes;
+}
+
+void Simulator::render_camera(int c, const std::vector<SceneState>& subs,
+                              const std::vector<const Mesh*>& meshes, double gain,
                               cv::Mat* grey) {
   const SimCamera& cam = cams_[c];
   const SceneState& mid = subs[subs.size() / 2];
@@ -197,7 +220,6 @@ void Simulator::render_camera(int c, const std::vector<SceneState>& subs, double
   eyes.center[0] = head_->eyeball_center(-1);
   eyes.center[1] = head_->eyeball_center(1);
   ShadeObject head_obj, hand_obj;
-  head_obj.mesh = &head_->mesh();
   head_obj.albedo = &head_->albedo();
   head_obj.specular = 0.06f;
   head_obj.shininess = 28.f;
@@ -228,8 +250,9 @@ void Simulator::render_camera(int c, const std::vector<SceneState>& subs, double
     cv::Matx33d Rh;
     cv::Vec3d th;
     head_pose(s, &Rh, &th);
-    project_mesh(head_->mesh(), cam.R * Rh, cam.R * th + cam.t, cam, &pm);
-    rasterize(head_->mesh(), pm, kObjHead, &vis);
+    const Mesh& head_mesh = *meshes[k];
+    project_mesh(head_mesh, cam.R * Rh, cam.R * th + cam.t, cam, &pm);
+    rasterize(head_mesh, pm, kObjHead, &vis);
     int head_px = 0, hidden = 0;
     if (s.hand) {
       head_px = static_cast<int>(std::count(vis.object.begin(), vis.object.end(), kObjHead));
@@ -238,6 +261,7 @@ void Simulator::render_camera(int c, const std::vector<SceneState>& subs, double
     }
     eyes.head_from_eye = rotation_from_ypr({s.eye_yaw_deg, s.eye_pitch_deg, 0});
     eyes.open = s.eye_open;
+    head_obj.mesh = &head_mesh;
     head_obj.R = Rh;
     head_obj.t = th;
     hand_obj.R = s.hand_R;
@@ -274,11 +298,13 @@ TruthRow Simulator::truth(int frame) const {
 void Simulator::render(int frame, cv::Mat* left, cv::Mat* right, TruthRow* truth_row) {
   const double t = time_of(frame);
   const std::vector<SceneState> subs = exposure_states(t);
+  const std::vector<const Mesh*> meshes = head_meshes(subs);
   last_state_ = subs[subs.size() / 2];
+  last_head_mesh_ = meshes[subs.size() / 2];
   cv::Mat grey;
   cv::Mat* outs[2] = {right, left};
   for (int c = 0; c < 2; ++c) {
-    render_camera(c, subs, gain_, &grey);
+    render_camera(c, subs, meshes, gain_, &grey);
     if (outs[c]) sensor_->expose(grey, mix_seed(options_.seed, frame, c), outs[c]);
   }
   if (truth_row) {
@@ -289,11 +315,13 @@ void Simulator::render(int frame, cv::Mat* left, cv::Mat* right, TruthRow* truth
 
 void Simulator::render_state(const SceneState& s, uint64_t noise_seed, cv::Mat* left,
                              cv::Mat* right) {
+  const std::vector<const Mesh*> meshes = head_meshes({s});
   last_state_ = s;
+  last_head_mesh_ = meshes[0];
   cv::Mat grey;
   cv::Mat* outs[2] = {right, left};
   for (int c = 0; c < 2; ++c) {
-    render_camera(c, {s}, gain_, &grey);
+    render_camera(c, {s}, meshes, gain_, &grey);
     if (outs[c]) sensor_->expose(grey, mix_seed(noise_seed, 0x57A7E, c), outs[c]);
   }
 }
@@ -312,7 +340,7 @@ bool Simulator::point_at(SimCam cam, int x, int y, cv::Vec3d* point, SimObject* 
   cv::Matx33d R = cv::Matx33d::eye();
   cv::Vec3d t(0, 0, 0);
   if (id == kObjHead) {
-    mesh = &head_->mesh();
+    mesh = last_head_mesh_ ? last_head_mesh_ : &head_->mesh();
     head_pose(last_state_, &R, &t);
   } else if (id == kObjHand) {
     mesh = &hand_.mesh;

@@ -8,6 +8,7 @@
 //
 // or render a whole session directory with render_session().
 #pragma once
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -57,8 +58,9 @@ class Simulator {
   // Renders an arbitrary scene state (no motion blur); `noise_seed` seeds the sensor noise.
   void render_state(const SceneState& s, uint64_t noise_seed, cv::Mat* left, cv::Mat* right);
 
-  // The surface seen at pixel (x, y) of `cam` in the last rendered frame (the pose at the
-  // exposure centre, before blur): its point in the right camera frame and the object.
+  // The surface seen at pixel (x, y) of `cam` in the last rendered frame (the pose and the
+  // expression at the exposure centre, before blur): its point in the right camera frame and
+  // the object.
   bool point_at(SimCam cam, int x, int y, cv::Vec3d* point_right, SimObject* object) const;
   // Fraction of the head's pixels hidden by the hand in the last render of `cam`.
   double last_occlusion(SimCam cam) const { return last_occlusion_[static_cast<int>(cam)]; }
@@ -66,8 +68,13 @@ class Simulator {
  private:
   Simulator() = default;
   Status init();
-  // Renders one camera to grey levels (CV_32F, no noise) for the exposure's sub-states.
-  void render_camera(int c, const std::vector<SceneState>& subs, double gain, cv::Mat* grey);
+  // The head mesh of each sub-state: the shared neutral one, or a deformed copy (valid until
+  // the next call).
+  std::vector<const Mesh*> head_meshes(const std::vector<SceneState>& subs);
+  // Renders one camera to grey levels (CV_32F, no noise) for the exposure's sub-states, whose
+  // head meshes are `meshes`.
+  void render_camera(int c, const std::vector<SceneState>& subs,
+                     const std::vector<const Mesh*>& meshes, double gain, cv::Mat* grey);
   Lights make_lights(const SceneState& s, double gain) const;
   std::vector<SceneState> exposure_states(double t) const;
 
@@ -77,6 +84,7 @@ class Simulator {
   std::vector<Zone> zones_;
   std::unique_ptr<Scenario> scenario_;
   std::shared_ptr<const HeadModel> head_;
+  std::deque<Mesh> expression_meshes_;  // one per sub-state with an expression (stable addresses)
   Prop hand_;
   cv::Vec3f hand_center_;
   float hand_radius_ = 0;
@@ -94,6 +102,7 @@ class Simulator {
   // Last render.
   VisBuffer last_vis_[2];
   SceneState last_state_;
+  const Mesh* last_head_mesh_ = nullptr;
   double last_occlusion_[2] = {0, 0};
 };
 

@@ -1,5 +1,6 @@
 // The rendered face is a face: OpenCV's Haar frontal-face detector finds it at yaw 0 in both
-// cameras, with the photo texture and with the procedural fallback texture.
+// cameras, with the photo texture and with the procedural fallback texture, and at the start
+// of every scenario added with the expressions.
 #include <gtest/gtest.h>
 #include <opencv2/objdetect.hpp>
 
@@ -46,6 +47,16 @@ TEST(SimFace, HaarFindsThePhotoFaceInBothCamerasAtFullResolution) {
   SimOptions o;
   o.scenario = "driving";
   expect_detected(o);
+}
+
+TEST(SimFace, HaarFindsTheFaceAtTheStartOfTalkingPitchWideAndSweepRepeat) {
+  if (find_face_photo().empty()) GTEST_FAIL() << "python3-skimage's astronaut.png is not installed";
+  for (const char* name : {"talking", "pitch_wide", "sweep_repeat"}) {
+    SCOPED_TRACE(name);
+    SimOptions o;
+    o.scenario = name;
+    expect_detected(o);
+  }
 }
 
 TEST(SimFace, ProceduralFallbackRendersAFace) {

@@ -116,6 +116,35 @@ TEST(SimSession, CliRejectsBadInputAndPrintsHelp) {
   EXPECT_EQ(std::system((bin + " synth --help >/dev/null").c_str()), 0);
 }
 
+// Standard output of a command line.
+std::string output_of(const std::string& command) {
+  std::string out;
+  FILE* p = popen(command.c_str(), "r");
+  if (!p) return out;
+  char buf[512];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+TEST(SimSession, HelpListsEveryScenarioWithItsLengthAndTheExpressionKnob) {
+  const std::string bin = GAZEFLOW_BINARY;
+  const std::string synth = output_of(bin + " synth --help");
+  const std::string demo = output_of(bin + " demo --help");
+  for (const auto& name : sim_scenario_names()) {
+    const std::string with_length = name + " (";
+    EXPECT_NE(synth.find(with_length), std::string::npos) << name << " in synth --help";
+    EXPECT_NE(demo.find(with_length), std::string::npos) << name << " in demo --help";
+  }
+  EXPECT_NE(synth.find("talking (30 s"), std::string::npos);
+  EXPECT_NE(synth.find("pitch_wide (15 s"), std::string::npos);
+  EXPECT_NE(synth.find("sweep_repeat (30 s"), std::string::npos);
+  EXPECT_NE(synth.find("--expressions SCALE"), std::string::npos);
+  const std::string out = ::testing::TempDir() + "/sim_cli_expr";
+  EXPECT_NE(std::system((bin + " synth --scenario talking --out " + out +
+                         " --expressions 3 2>/dev/null").c_str()), 0);
+}
+
 TEST(SimSession, NightHandsMarkFramesOccluded) {
   SimOptions o = test::reduced_options("night", 4);
   std::unique_ptr<Simulator> sim;
