@@ -15,6 +15,10 @@ namespace gazeflow {
 // At most this many concentric sizes per texture (the thesis uses three).
 inline constexpr int kMaxNccSizes = 4;
 
+// Half side (px) of the square around a peak in which NccPeak::size_peaks looks for each
+// size's own maximum.
+inline constexpr int kNccSizePeakRadius = 3;
+
 // One texture of the atlas: a square CV_8UC1 patch of side sizes.back(), centred on the
 // feature, matched at every size in `sizes` (odd, ascending, concentric).
 struct NccTexture {
@@ -29,6 +33,18 @@ struct NccJob {
   cv::Rect window;  // candidate centres (pixel coordinates of the patch centre)
 };
 
+// The peak of a partial sum r_1 + ... + r_j over the j smallest sizes (eq. 4.7-4.8 on
+// those sizes only), with where each size's own map peaks near it.
+struct NccPeak {
+  cv::Point peak{-1, -1};        // integer argmax, image coordinates
+  cv::Point2f subpixel{-1, -1};  // parabolic refinement, as NccResult::subpixel
+  float score = 0;               // r_1 + ... + r_j at peak
+  std::array<float, kMaxNccSizes> size_scores{};  // r_k at peak, for every size k
+  // Per size k: sub-pixel argmax of r_k alone within kNccSizePeakRadius px (Chebyshev) of
+  // peak. On the border of that square it means r_k has no maximum near this peak.
+  std::array<cv::Point2f, kMaxNccSizes> size_peaks{};
+};
+
 struct NccResult {
   // False when no candidate centre remains after clipping (the largest patch must fit).
   bool valid = false;
@@ -41,6 +57,10 @@ struct NccResult {
   // Peak over the best other local maximum of r (> 1 px away); +inf when there is none
   // or it is <= 0. Large means unambiguous.
   float peak_ratio = 0;
+  // prefix_peaks[j]: the peak of the sum over the j+1 smallest sizes (j < n_sizes), so that
+  // a caller can check that the sizes agree and fall back to the smaller ones at depth
+  // edges; prefix_peaks[n_sizes-1] repeats peak, subpixel, score and size_scores above.
+  std::array<NccPeak, kMaxNccSizes> prefix_peaks{};
 };
 
 // Optional per-job maps, shaped like the clipped window (rows = window.height).

@@ -1,5 +1,5 @@
 // Shared by every NCC backend: clipping of a job's window, and the peak analysis of its
-// maps (argmax eq. 4.8, parabolic sub-pixel fit, per-size scores, peak-to-second ratio).
+// maps (argmax eq. 4.8, parabolic sub-pixel fit, per-size scores and peaks, peak ratio).
 #pragma once
 #include <span>
 
@@ -12,9 +12,9 @@ namespace gazeflow {
 // Candidate centres whose largest patch (half side `half`) lies inside the image.
 cv::Rect clip_ncc_window(const cv::Rect& window, const cv::Size& image, int half);
 
-// Fills `out` (peak, subpixel, score, size_scores, peak_ratio) from the maps of one job.
-// `combined` is window.height x window.width row-major; `per_size[k]` likewise.
-// Ties in the argmax go to the first candidate in row-major order.
+// Fills `out` (peak, subpixel, score, size_scores, peak_ratio, prefix_peaks) from the maps
+// of one job. `combined` is window.height x window.width row-major; `per_size[k]` likewise.
+// Ties in every argmax go to the first candidate in row-major order.
 void analyse_ncc_peak(const float* combined, std::span<const float* const> per_size,
                       const cv::Rect& window, NccResult* out);
 

@@ -6,12 +6,16 @@
 
 namespace gazeflow {
 
+MultisizeRuleOptions StereoMatchOptions::multisize() const {
+  return {rule, min_size_score, agree_px, fallback_score, min_fallback_sizes};
+}
+
 Status StereoMatchOptions::Check() const {
   if (sizes.empty() || static_cast<int>(sizes.size()) > kMaxNccSizes)
     return Status::Error("stereo matching needs 1.." + std::to_string(kMaxNccSizes) +
                          " patch sizes");
   if (consistency_tol_px < 0) return Status::Error("consistency tolerance must be >= 0");
-  return Status::Ok();
+  return multisize().Check();
 }
 
 namespace {
@@ -59,6 +63,7 @@ Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
                     const WindowFn& backward, const StereoMatchOptions& o,
                     std::vector<StereoMatch>* matches) {
   if (Status s = o.Check(); !s.ok()) return s;
+  const MultisizeRuleOptions rule = o.multisize();
   const int side = o.sizes.back();
   matches->assign(points.size(), StereoMatch{});
   std::vector<int> textures;
@@ -90,15 +95,17 @@ Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
     StereoMatch& m = (*matches)[fwd[i].feature];
     const NccResult& r = fres[i];
     if (!r.valid) continue;
+    const MultisizeDecision d = decide_multisize(r, rule);
     // The texture was cut at the rounded feature: carry its fractional part over.
-    const cv::Point2f peak = o.subpixel ? r.subpixel : cv::Point2f(r.peak);
+    const cv::Point2f peak = o.subpixel ? d.subpixel : cv::Point2f(d.peak);
     m.dst = peak + cv::Point2f(m.src.x - cvRound(m.src.x), m.src.y - cvRound(m.src.y));
-    m.score = r.score;
-    m.size_scores = r.size_scores;
+    m.score = d.score;
+    m.size_scores = d.size_scores;
+    m.sizes_used = d.sizes_used;
     m.peak_ratio = r.peak_ratio;
-    m.reject = MatchReject::kNone;
-    for (int k = 0; k < r.n_sizes; ++k)
-      if (!(r.size_scores[k] > o.min_size_score)) m.reject = MatchReject::kLowScore;  // eq. 4.9
+    m.reject = d.accepted()                                         ? MatchReject::kNone
+               : d.verdict == MultisizeVerdict::kSizesDisagree ? MatchReject::kSizesDisagree
+                                                               : MatchReject::kLowScore;
     if (m.accepted() && o.min_peak_ratio > 0 && r.peak_ratio < o.min_peak_ratio)
       m.reject = MatchReject::kAmbiguous;
     if (!m.accepted() || !o.consistency_check) continue;
@@ -122,12 +129,16 @@ Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
   }
   for (size_t i = 0; i < back.size(); ++i) {
     StereoMatch& m = (*matches)[back[i].feature];
+    // kSummed keeps the check as it was before the rules (the back-search's argmax only);
+    // kConsistent holds the back-match to the same rule as the forward one.
+    const MultisizeDecision b = decide_multisize(bres[i], rule);
+    const bool back_ok = rule.rule == MultisizeRule::kSummed ? bres[i].valid : b.accepted();
     // The back-match is of a patch cut at the rounded match, so compare with the same
     // rounding offset removed.
     const cv::Point2f shift(m.dst.x - cvRound(m.dst.x), m.dst.y - cvRound(m.dst.y));
-    const cv::Point2f back_peak = o.subpixel ? bres[i].subpixel : cv::Point2f(bres[i].peak);
+    const cv::Point2f back_peak = o.subpixel ? b.subpixel : cv::Point2f(b.peak);
     const cv::Point2f back_pt = back_peak + shift;
-    if (!bres[i].valid || std::hypot(back_pt.x - m.src.x, back_pt.y - m.src.y) > o.consistency_tol_px)
+    if (!back_ok || std::hypot(back_pt.x - m.src.x, back_pt.y - m.src.y) > o.consistency_tol_px)
       m.reject = MatchReject::kInconsistent;
   }
   release();
