@@ -2,8 +2,10 @@
 // FaceTracker (engine/pipeline/face_tracker.h) so that kernel work can be batched across
 // sessions. TrackerProcessor adapts FaceTracker; tests use fakes.
 #pragma once
+#include <memory>
 #include <span>
 
+#include "engine/pipeline/background_job.h"
 #include "engine/pipeline/face_tracker.h"
 #include "engine/pipeline/frame_result.h"
 #include "engine/pipeline/stereo_frame.h"
@@ -21,6 +23,9 @@ class FrameProcessor {
   virtual Status prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) = 0;
   virtual Status finish(const StereoFrame& frame, NccKernel& kernel, const TrackRequest& request,
                         std::span<const NccResult> results, FrameResult* result) = 0;
+  // Work the last finish() handed off the frame path (bundle adjustment); the graph runs it
+  // on its background node. Null when none.
+  virtual std::shared_ptr<BackgroundJob> take_background_job() { return nullptr; }
 };
 
 }  // namespace gazeflow

@@ -52,7 +52,11 @@ std::string frame_prefix(const FrameWork& w) {
 struct SessionGraph::Impl {
   Impl(SessionGraph& owner)
       : owner(owner),
-        kernel_node(g, flow::serial, [this](flow::continue_msg) { return dispatch(); }) {}
+        kernel_node(g, flow::serial, [this](flow::continue_msg) { return dispatch(); }),
+        background_node(g, flow::unlimited, [](const std::shared_ptr<BackgroundJob>& job) {
+          job->run();  // a no-op when the tracker already ran it itself
+          return flow::continue_msg();
+        }) {}
   // Tasks spawned while wiring (buffer forwarding) may still be queued when run() was never
   // called: let them finish before the nodes they point at are destroyed.
   ~Impl() {
@@ -70,6 +74,9 @@ struct SessionGraph::Impl {
   // Shared by every session: each prepare that queued a request sends one tick; a tick
   // drains whatever is queued by then into one kernel call (later ticks may find nothing).
   flow::function_node<flow::continue_msg, flow::continue_msg> kernel_node;
+  // Work off the frame path (bundle adjustment, §5.4.2), any number at a time. Results are
+  // applied at a frame fixed when the job was handed over, so timing never changes them.
+  flow::function_node<std::shared_ptr<BackgroundJob>, flow::continue_msg> background_node;
   std::vector<std::unique_ptr<Session>> sessions;
   std::mutex start_mutex;
   size_t next_to_start = 0;
@@ -201,6 +208,7 @@ struct Session {
           st = Status::Error(exception_text(std::current_exception()));
         }
         if (!st.ok()) stop_processing(*w, "finish: " + st.message());
+        else if (auto job = spec.processor->take_background_job()) impl.background_node.try_put(job);
       }
     }
     // The images are not needed downstream: free them while the row waits for the sink.

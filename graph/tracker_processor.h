@@ -19,6 +19,9 @@ class TrackerProcessor final : public FrameProcessor {
                 std::span<const NccResult> results, FrameResult* result) override {
     return tracker_->finish(frame, kernel, request, results, result);
   }
+  std::shared_ptr<BackgroundJob> take_background_job() override {
+    return tracker_->take_background_job();
+  }
 
   FaceTracker& tracker() { return *tracker_; }
   const FaceTracker& tracker() const { return *tracker_; }

@@ -24,13 +24,15 @@ namespace gazeflow {
 
 struct ModelExtensionOptions {
   bool enabled = true;
-  // §5.4.1: extend when the features tracked as inliers in a camera fall below this (the
-  // thesis: "usually 10").
-  int min_tracked = 10;
+  // §5.4.1: extend when the features tracked as inliers in a camera fall below this. The
+  // thesis says "usually 10"; measured on yaw sweeps (docs/pipeline.md), 10 extends so late
+  // that the pose the new points inherit is already off, and the head is lost on the side
+  // the left camera sees obliquely; 30 extends while ~30 features still hold the pose.
+  int min_tracked = 30;
   // ... and only from a pose whose inliers reproject within this (px, mean): new points
   // inherit the pose's error (§5.4.1). The RANSAC confidence is not used: it also counts the
   // outliers, which are many exactly when features run out.
-  double max_pose_reproj_px = 1.2;
+  double max_pose_reproj_px = 2.0;
   // ... seen from at least min_view_step_deg away from the creation view and from every
   // earlier extension's view (one extension per newly exposed side, not one per frame).
   double min_view_step_deg = 10;

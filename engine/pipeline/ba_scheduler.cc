@@ -124,7 +124,9 @@ void BaScheduler::submit(int frame, const FaceModel& model) {
   p.rig = rig_;
   std::set<int> ids;
   for (const Feature& f : model.features) {
-    p.points.push_back({f.id, f.position, false});
+    p.points.push_back({f.id, f.position,
+                        options_.fix_creation_points &&
+                            f.provenance.origin == FeatureOrigin::kInitialModel});
     ids.insert(f.id);
   }
   for (size_t k = 0; k < model.keyframes.size(); ++k) {

@@ -38,6 +38,11 @@ struct BaScheduleOptions {
   // stop_correction_mm; BA then pauses until the next extension.
   double stop_correction_mm = 0.05;
   int quiet_runs_to_stop = 2;
+  // Hold the creation model's points: they were triangulated from the creation pair, where
+  // the features are their own textures' centres, while tracked observations at wider views
+  // carry the texture-matching error; BA then places the extension points (which inherit
+  // the pose error at extension, §5.4.1) and the keyframe poses around them.
+  bool fix_creation_points = true;
   // Observations reprojecting worse than this after a run (px) leave their keyframe.
   double outlier_px = 3.0;
   BaOptions solver;

@@ -62,6 +62,7 @@ Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, 
   if (Status s = bank_.load(m, kernel); !s.ok()) return s;
   model_ = std::move(m);
   extender_.reset(model_);
+  reregisterer_.reset(model_);
   ba_->reset();
   predictor_.reset(frame.index, model_.initial_pose());
   state_.model_built(frame.index);
@@ -136,7 +137,8 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
 Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
                                  const StereoPoseResult& pose) {
   std::vector<int> grown;
-  reregisterer_.update(frame, pose.right_from_model, pose.confidence, &model_, &grown);
+  reregisterer_.update(frame, pose.right_from_model, predictor_.predict(frame.index + 1),
+                       pose.confidence, &model_, &grown);
   for (int id : grown)
     if (Status s = bank_.sync(*model_.find_feature(id), kernel); !s.ok()) return s;
   // §5.4.1: too few features left in a camera -> new ones on the exposed side.

@@ -1,6 +1,7 @@
-// Re-registering by view change (§5.2, simplified: one camera's own view, 10 deg steps).
+// Re-registering (§5.2): the thesis' mixed-view timing, or a fixed view-change step.
 #include "engine/track/reregisterer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/geometry/projection.h"
@@ -10,6 +11,8 @@
 namespace gazeflow {
 
 Status ReregisterOptions::Check() const {
+  if (!(mixed_view_tolerance > 0 && mixed_view_tolerance < 1))
+    return Status::Error("re-registering: mixed_view_tolerance must be in (0, 1)");
   if (!(view_change_deg > 0)) return Status::Error("re-registering: view_change_deg must be > 0");
   if (max_cluster < 2) return Status::Error("re-registering: max_cluster must be >= 2");
   return Status::Ok();
@@ -18,11 +21,56 @@ Status ReregisterOptions::Check() const {
 Reregisterer::Reregisterer(const StereoRig& rig, const ReregisterOptions& options, int patch_side)
     : rig_(rig), options_(options), patch_side_(patch_side) {}
 
-void Reregisterer::update(const StereoFrame& frame, const Pose& pose, double confidence,
-                          FaceModel* model, std::vector<int>* grown) const {
+void Reregisterer::reset(const FaceModel& model) {
+  const cv::Vec3d m = model.centre_in_cam;
+  const cv::Vec3d a = camera_centre(rig_, Camera::kRight) - m, b = camera_centre(rig_, Camera::kLeft) - m;
+  theta_c_deg_ = angle_between_deg(a / cv::norm(a), b / cv::norm(b));
+}
+
+double Reregisterer::mixed_view_mismatch(const FaceModel& model, const Pose& pose, int c) const {
+  const YawPitchRoll ypr = ypr_from_rotation(pose.R);
+  double sum = 0;
+  int n = 0;
+  for (const Feature& f : model.features) {
+    if (!f.visible(ypr)) continue;
+    const cv::Vec3d v = view_direction(rig_, f.position, static_cast<Camera>(c), pose);
+    double best = 180;
+    for (const Texture& t : f.cluster)
+      if (static_cast<int>(t.camera) != c)
+        best = std::min(best, angle_between_deg(
+                                  v, view_direction(rig_, f.position, t.camera, t.right_from_model)));
+    if (best < 180) {
+      sum += best;
+      ++n;
+    }
+  }
+  return n ? sum / n : -1;
+}
+
+void Reregisterer::update(const StereoFrame& frame, const Pose& pose, const Pose& next,
+                          double confidence, FaceModel* model, std::vector<int>* grown,
+                          bool* mixed_view) const {
   grown->clear();
+  if (mixed_view) *mixed_view = false;
   if (confidence < options_.min_confidence) return;
-  const double cos_limit = std::cos(options_.view_change_deg * M_PI / 180);
+  // The gap a camera's view may have to every texture of the cluster before it captures one.
+  double gap_deg = options_.view_change_deg;
+  if (options_.policy == ReregisterPolicy::kMixedView) {
+    // eq. 5.9-5.10: a camera sees what the other camera's textures show, and will see it
+    // less well at the next frame: the minimum of the summed mismatch.
+    bool moment = false;
+    for (int c = 0; c < 2; ++c) {
+      const double now = mixed_view_mismatch(*model, pose, c);
+      moment |= now >= 0 && now < options_.mixed_view_tolerance * theta_c_deg_ &&
+                mixed_view_mismatch(*model, next, c) >= now;
+    }
+    if (mixed_view) *mixed_view = moment;
+    // At a mixed-view moment every view not covered within theta_c / 2 is captured (each
+    // texture then serves +- theta_c / 2, eq. 5.11); otherwise only views more than theta_c
+    // from every texture (pitch), which no camera anticipates.
+    gap_deg = moment ? theta_c_deg_ / 2 : theta_c_deg_;
+  }
+  const double cos_gap = std::cos(gap_deg * M_PI / 180);
   const YawPitchRoll ypr = ypr_from_rotation(pose.R);
   for (Feature& f : model->features) {
     if (static_cast<int>(f.cluster.size()) >= options_.max_cluster) continue;
@@ -31,7 +79,7 @@ void Reregisterer::update(const StereoFrame& frame, const Pose& pose, double con
       const cv::Vec3d v = view_direction(rig_, f.position, c, pose);
       bool covered = false;
       for (const Texture& t : f.cluster)
-        covered |= v.dot(view_direction(rig_, f.position, t.camera, t.right_from_model)) > cos_limit;
+        covered |= v.dot(view_direction(rig_, f.position, t.camera, t.right_from_model)) > cos_gap;
       if (covered) continue;
       cv::Point2d px;
       if (!project(rig_, c, pose.apply(f.position), &px)) continue;

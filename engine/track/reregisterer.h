@@ -1,5 +1,19 @@
-// Feature re-registering (§5.2): captures new textures of the model features as the head
-// turns, so that tracking always has a texture seen from near the current view.
+// Feature re-registering (§5.2, eq. 5.6-5.11): captures new textures of the model features
+// as the head turns, so that tracking always has a texture seen from near the current view.
+//
+// Two policies:
+// - kMixedView (the thesis): the cameras see a feature from directions theta_c apart
+//   (eq. 5.11; theta_c from the rig's baseline and the head distance), so while the head
+//   turns, one camera comes to see each feature as the other camera saw it when a texture
+//   was captured. At that moment — the minimum over time of the summed view mismatch,
+//   eq. 5.9-5.10 — that camera's tracking is as good as it gets, so the pose is, and both
+//   cameras capture the views they have no texture for yet. Views no camera ever
+//   anticipates (pitch: the cameras are side by side) get a texture once they are more
+//   than theta_c from every texture of the cluster.
+// - kViewChange: a camera captures a texture whenever its view is more than
+//   view_change_deg from every texture of the cluster (a fixed 10 deg step).
+// Either way a texture is cut at the feature's model projection (not its tracked position,
+// which would random-walk) and at most one is added per feature and frame.
 #pragma once
 #include <vector>
 
@@ -11,11 +25,16 @@
 
 namespace gazeflow {
 
+enum class ReregisterPolicy { kMixedView, kViewChange };
+
 struct ReregisterOptions {
-  // After a pose at least this confident, a visible feature seen from a direction more than
-  // view_change_deg from every texture in its cluster gets a new texture, cut at its model
-  // projection (not at its tracked position, which limits drift).
+  ReregisterPolicy policy = ReregisterPolicy::kMixedView;
+  // kMixedView: a mixed-view moment needs the summed mismatch (mean per feature, deg) below
+  // this fraction of theta_c.
+  double mixed_view_tolerance = 0.25;
+  // kViewChange: the fixed step (deg).
   double view_change_deg = 10;
+  // Only after a pose at least this confident.
   double min_confidence = 0.5;
   int max_cluster = 8;  // textures per feature at most
 
@@ -27,15 +46,26 @@ class Reregisterer {
   // patch_side: the textures' side, the largest tracking size.
   Reregisterer(const StereoRig& rig, const ReregisterOptions& options, int patch_side);
 
-  // Called after every tracked frame with its pose; appends new textures to the clusters of
-  // `model` (at most one per feature and frame) and lists the features whose cluster grew.
-  void update(const StereoFrame& frame, const Pose& right_from_model, double confidence,
-              FaceModel* model, std::vector<int>* grown) const;
+  // A new model: theta_c, the angle between the two camera centres seen from the model
+  // centre at creation (eq. 5.11: ~15 deg for the thesis rig at 90 cm).
+  void reset(const FaceModel& model);
+  double theta_c_deg() const { return theta_c_deg_; }
+
+  // Called after every tracked frame with its pose and the predicted pose of the next frame;
+  // appends new textures to the clusters of `model` and lists the features whose cluster
+  // grew. `mixed_view` (optional) says whether this frame was a mixed-view moment.
+  void update(const StereoFrame& frame, const Pose& right_from_model, const Pose& next_predicted,
+              double confidence, FaceModel* model, std::vector<int>* grown,
+              bool* mixed_view = nullptr) const;
 
  private:
+  // eq. 5.9 for tracking camera c at a pose: the mean over visible features of the angle
+  // between c's view and the nearest texture the other camera captured (deg); -1 if none.
+  double mixed_view_mismatch(const FaceModel& model, const Pose& pose, int c) const;
   StereoRig rig_;
   ReregisterOptions options_;
   int patch_side_;
+  double theta_c_deg_ = 15;
 };
 
 }  // namespace gazeflow

@@ -31,7 +31,8 @@ Status RunOptions::Check() const {
 }
 
 const std::vector<std::string>& run_option_names() {
-  static const std::vector<std::string> names{"backend", "pose", "max-frames", "seed", "in-flight"};
+  static const std::vector<std::string> names{"backend",   "pose",      "max-frames", "seed",
+                                              "in-flight", "reregister", "extension", "ba"};
   return names;
 }
 
@@ -64,6 +65,19 @@ Status parse_run_options(const std::function<std::optional<std::string>(const st
       return Status::Error("--in-flight must be an integer in [1, 1024] (got '" + *v + "')");
     o.in_flight = static_cast<int>(n);
   }
+  if (auto v = get("reregister")) {
+    if (*v == "mixed") o.reregister = ReregisterPolicy::kMixedView;
+    else if (*v == "step") o.reregister = ReregisterPolicy::kViewChange;
+    else return Status::Error("--reregister must be mixed or step (got '" + *v + "')");
+  }
+  for (const auto& [name, flag] : {std::pair<const char*, bool*>{"extension", &o.extension},
+                                   {"ba", &o.bundle_adjustment}}) {
+    if (auto v = get(name)) {
+      if (*v != "on" && *v != "off")
+        return Status::Error(std::string("--") + name + " must be on or off (got '" + *v + "')");
+      *flag = *v == "on";
+    }
+  }
   if (auto v = get("j")) {
     if (!parse_int(*v, 1, 4096, &n))
       return Status::Error("-j must be a positive integer (got '" + *v + "')");
@@ -79,6 +93,9 @@ TrackerOptions tracker_options(const RunOptions& o) {
   TrackerOptions t;
   t.seed = o.seed;
   t.pose.camera.solver = o.pose_solver;
+  t.reregister.policy = o.reregister;
+  t.extension.enabled = o.extension;
+  t.ba.enabled = o.bundle_adjustment;
   return t;
 }
 

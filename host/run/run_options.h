@@ -21,6 +21,11 @@ struct RunOptions {
   uint32_t seed = 1;                         // TrackerOptions::seed (RANSAC, cylinder fit)
   int in_flight = 4;                         // SessionGraphOptions::in_flight
   int jobs = 0;                              // sessions at once (batch -j); 0 = default
+  // The model-correction stages (for ablations): TrackerOptions::reregister.policy,
+  // extension.enabled, ba.enabled.
+  ReregisterPolicy reregister = ReregisterPolicy::kMixedView;
+  bool extension = true;
+  bool bundle_adjustment = true;
 
   Status Check() const;
 };

@@ -1,8 +1,9 @@
-// Re-registering by view change (§5.2): a texture once the view moved > 10 deg from every
-// texture of the cluster, cut at the model projection, one per feature and frame, bounded.
+// Re-registering (§5.2): the thesis' mixed-view moments (eq. 5.9-5.11) and the fixed step;
+// textures cut at the model projection, one per feature and frame, bounded clusters.
 #include "engine/track/reregisterer.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "engine/geometry/rotation.h"
 #include "tests/engine/track/track_fixture.h"
@@ -20,19 +21,39 @@ StereoFrame gradient_frame(const StereoRig& rig, int index) {
   return f;
 }
 
-TEST(Reregisterer, CapturesANewViewOnceItIsFarEnough) {
+Pose at(const FaceModel& m, double yaw, double pitch = 0) {
+  return {rotation_from_ypr({yaw, pitch, 0}), m.centre_in_cam};
+}
+
+ReregisterOptions step_policy() {
+  ReregisterOptions o;
+  o.policy = ReregisterPolicy::kViewChange;
+  return o;
+}
+
+TEST(Reregisterer, ThetaCIsTheBaselineSeenFromTheHead) {
+  const StereoRig rig = testing::converged_test_rig(false);
+  Reregisterer rr(rig, {}, 61);
+  rr.reset(testing::small_face_model());
+  // 200 mm baseline seen from 750 mm: 2 atan(100 / 750) with the head in front of the right
+  // camera is atan(200 / 750) = 14.9 deg.
+  EXPECT_NEAR(rr.theta_c_deg(), std::atan(200.0 / 750) * 180 / CV_PI, 0.05);
+}
+
+TEST(Reregisterer, StepPolicyCapturesANewViewOnceItIsFarEnough) {
   const StereoRig rig = testing::converged_test_rig(false);
   FaceModel m = testing::small_face_model();
-  const Reregisterer rr(rig, {}, 61);
+  Reregisterer rr(rig, step_policy(), 61);
+  rr.reset(m);
   const StereoFrame frame = gradient_frame(rig, 30);
   std::vector<int> grown;
   // 5 deg from the creation view: every cluster covers it.
-  rr.update(frame, {rotation_from_ypr({5, 0, 0}), m.centre_in_cam}, 0.9, &m, &grown);
+  rr.update(frame, at(m, 5), at(m, 5), 0.9, &m, &grown);
   EXPECT_TRUE(grown.empty());
   // 25 deg: every visible feature gains exactly one texture this frame; feature 0 (azimuth
   // -40, hidden beyond -40 + 60 = 20 deg) none.
-  const Pose p{rotation_from_ypr({25, 0, 0}), m.centre_in_cam};
-  rr.update(frame, p, 0.9, &m, &grown);
+  const Pose p = at(m, 25);
+  rr.update(frame, p, p, 0.9, &m, &grown);
   EXPECT_EQ(grown, (std::vector<int>{1, 2, 3, 4}));
   EXPECT_EQ(m.features[0].cluster.size(), 2u);
   for (const Feature& f : m.features) {
@@ -42,30 +63,83 @@ TEST(Reregisterer, CapturesANewViewOnceItIsFarEnough) {
     EXPECT_EQ(t.frame, 30);
     EXPECT_EQ(t.patch.rows, 61);
     EXPECT_EQ(t.right_from_model.R, p.R);
-    // Cut centred on the model projection in its camera.
+    // Cut centred exactly (sub-pixel) on the model projection in its camera.
     cv::Point2d px;
     ASSERT_TRUE(project(rig, t.camera, p.apply(f.position), &px));
-    const cv::Mat& img = t.camera == Camera::kRight ? frame.right : frame.left;
-    const cv::Rect r(cvRound(px.x) - 30, cvRound(px.y) - 30, 61, 61);
-    EXPECT_EQ(cv::norm(t.patch, img(r), cv::NORM_INF), 0);
+    cv::Mat expected;
+    cv::getRectSubPix(t.camera == Camera::kRight ? frame.right : frame.left, {61, 61},
+                      cv::Point2f(px), expected);
+    EXPECT_EQ(cv::norm(t.patch, expected, cv::NORM_INF), 0);
   }
 }
 
 TEST(Reregisterer, LowConfidenceFullClustersAndHiddenFeaturesGetNothing) {
   const StereoRig rig = testing::converged_test_rig(false);
   FaceModel m = testing::small_face_model();
-  ReregisterOptions o;
+  ReregisterOptions o = step_policy();
   o.max_cluster = 3;
-  const Reregisterer rr(rig, o, 61);
+  Reregisterer rr(rig, o, 61);
+  rr.reset(m);
   const StereoFrame frame = gradient_frame(rig, 1);
   std::vector<int> grown;
-  rr.update(frame, {rotation_from_ypr({25, 0, 0}), m.centre_in_cam}, 0.3, &m, &grown);
+  rr.update(frame, at(m, 25), at(m, 25), 0.3, &m, &grown);
   EXPECT_TRUE(grown.empty());
-  rr.update(frame, {rotation_from_ypr({25, 0, 0}), m.centre_in_cam}, 0.9, &m, &grown);
-  rr.update(frame, {rotation_from_ypr({45, 0, 0}), m.centre_in_cam}, 0.9, &m, &grown);
+  rr.update(frame, at(m, 25), at(m, 25), 0.9, &m, &grown);
+  rr.update(frame, at(m, 45), at(m, 45), 0.9, &m, &grown);
   // The 45 deg frame: clusters are full (3); feature 0 (azimuth -40) is hidden at both poses.
   EXPECT_TRUE(grown.empty());
   for (const Feature& f : m.features) EXPECT_EQ(f.cluster.size(), f.id == 0 ? 2u : 3u);
+}
+
+TEST(Reregisterer, MixedViewCapturesWhereTheLeftCameraSeesTheRightCreationView) {
+  const StereoRig rig = testing::converged_test_rig(false);
+  FaceModel m = testing::small_face_model();
+  Reregisterer rr(rig, {}, 61);
+  rr.reset(m);
+  const double tc = rr.theta_c_deg();
+  const StereoFrame frame = gradient_frame(rig, 12);
+  std::vector<int> grown;
+  bool moment = true;
+  // Turning left, still approaching the mixed view (the next frame is closer to it), and
+  // every view within theta_c of a texture: nothing.
+  rr.update(frame, at(m, tc - 3), at(m, tc - 1.5), 0.9, &m, &grown, &moment);
+  EXPECT_FALSE(moment);
+  EXPECT_TRUE(grown.empty());
+  // At theta_c, moving on: the left camera sees what the right creation textures show, the
+  // minimum of eq. 5.9. The right camera's view (theta_c from its creation texture) is new.
+  rr.update(frame, at(m, tc), at(m, tc + 1.5), 0.9, &m, &grown, &moment);
+  EXPECT_TRUE(moment);
+  EXPECT_EQ(grown.size(), 5u);  // every feature (azimuth -40 is visible up to yaw 20)
+  for (int id : grown) EXPECT_EQ(m.find_feature(id)->cluster.back().camera, Camera::kRight);
+  // The same view again: covered now, so nothing new.
+  rr.update(frame, at(m, tc), at(m, tc + 1.5), 0.9, &m, &grown, &moment);
+  EXPECT_TRUE(grown.empty());
+}
+
+TEST(Reregisterer, MixedViewFallsBackToAThetaCStepUnderPitch) {
+  const StereoRig rig = testing::converged_test_rig(false);
+  FaceModel m = testing::small_face_model();
+  Reregisterer rr(rig, {}, 61);
+  rr.reset(m);
+  const double tc = rr.theta_c_deg();
+  const StereoFrame frame = gradient_frame(rig, 3);
+  std::vector<int> grown;
+  bool moment = true;
+  // Pitch: no camera anticipates the other; below theta_c from every texture nothing is
+  // captured, beyond it the right camera's view is.
+  rr.update(frame, at(m, 0, tc - 2), at(m, 0, tc - 1), 0.9, &m, &grown, &moment);
+  EXPECT_FALSE(moment);
+  EXPECT_TRUE(grown.empty());
+  rr.update(frame, at(m, 0, tc + 4), at(m, 0, tc + 5), 0.9, &m, &grown, &moment);
+  EXPECT_FALSE(moment);
+  EXPECT_EQ(grown.size(), 5u);
+}
+
+TEST(Reregisterer, OptionsCheck) {
+  EXPECT_TRUE(ReregisterOptions{}.Check().ok());
+  ReregisterOptions o;
+  o.mixed_view_tolerance = 1.5;
+  EXPECT_NE(o.Check().message().find("mixed_view_tolerance"), std::string::npos);
 }
 
 }  // namespace
