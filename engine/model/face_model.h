@@ -2,6 +2,7 @@
 // in the model frame, their texture clusters (eq. 4.19, 5.6), self-occlusion limits
 // (§4.2.1), and the keyframes bundle adjustment refines (§5.4.2).
 #pragma once
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -30,6 +31,11 @@ struct OcclusionLimits {
 
 enum class FeatureOrigin { kInitialModel, kExtension };
 
+// Where on the face a feature sits, as a prior on how rigidly it follows the skull: eyes and
+// brows (gaze, blinks, brow raises) and the mouth, chin and lower cheeks (talking, smiling)
+// move against it by millimetres; forehead, nose, cheekbones, temples and ears do not.
+enum class FeatureRegion { kRigid, kDeformable };
+
 struct FeatureProvenance {
   FeatureOrigin origin = FeatureOrigin::kInitialModel;
   int frame = -1;     // frame at which the feature was triangulated
@@ -43,6 +49,7 @@ struct Feature {
   double azimuth_deg = 0;        // angle around the model's vertical axis from V0
   OcclusionLimits limits;        // usually azimuth +- the model's half range (§4.2.1)
   FeatureProvenance provenance;
+  FeatureRegion region = FeatureRegion::kRigid;
 
   // §4.2.1: hidden once the head yaw (relative to model creation) leaves the limits.
   bool visible(const YawPitchRoll& head_rotation) const {
@@ -79,6 +86,9 @@ struct FaceModel {
   // thesis' "initial object pointing vector", §4.2.2); azimuths are measured from it.
   cv::Vec3d view_vector{0, 0, -1};
   double occlusion_half_range_deg = 60;  // §4.2.1: hidden beyond +-60 deg from V0
+  // Model-frame height (y, down) below which the face is mouth, chin and jaw: the region prior
+  // for features added later (NaN when unknown: everything new is then rigid).
+  double lower_face_y_mm = std::nan("");
   std::vector<Feature> features;         // ascending id
   std::vector<Landmark> landmarks;       // none until the eye stage adds them
   std::vector<Keyframe> keyframes;       // ascending id

@@ -209,6 +209,9 @@ Status ModelExtender::extend(const StereoFrame& frame, const Pose& pose, NccKern
     f.azimuth_deg = model->azimuth_deg(f.position);
     f.limits = model->occlusion_limits(f.position);
     f.provenance = {FeatureOrigin::kExtension, frame.index, report->keyframe};
+    // The jaw and chin below the creation face's mouth line move when the driver talks.
+    f.region = f.position[1] > model->lower_face_y_mm ? FeatureRegion::kDeformable
+                                                      : FeatureRegion::kRigid;
     for (Camera cam : {Camera::kRight, Camera::kLeft}) {
       Texture t;
       t.patch = cut_patch(cam == Camera::kRight ? frame.right : frame.left,

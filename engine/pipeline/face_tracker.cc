@@ -29,6 +29,7 @@ FaceTracker::FaceTracker(const StereoRig& rig, const TrackerOptions& options)
       reregisterer_(rig, options.reregister, options.track_sizes().back()),
       extender_(rig, options.extension,
                 {options.stereo_sizes, options.stereo_threshold, options.track_sizes().back()}),
+      health_(rig, options.health),
       state_(options.state) {}
 
 FaceTracker::~FaceTracker() = default;
@@ -45,6 +46,8 @@ TrackerStats FaceTracker::stats() const {
   s.last_init = last_init_;
   s.extensions = extender_.extensions();
   s.features = static_cast<int>(model_.features.size());
+  s.demoted = health_.demoted_count();
+  s.dropped = dropped_;
   s.ba = ba_->stats();
   return s;
 }
@@ -63,6 +66,7 @@ Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, 
   model_ = std::move(m);
   extender_.reset(model_);
   reregisterer_.reset(model_);
+  health_.reset();
   ba_->reset();
   predictor_.reset(frame.index, model_.initial_pose());
   state_.model_built(frame.index);
@@ -136,6 +140,13 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
 
 Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
                                  const StereoPoseResult& pose) {
+  health_.update(model_, diagnostics_.tracked, pose.right_from_model);
+  for (int id : health_.to_drop()) {
+    if (Status s = bank_.remove(id, kernel); !s.ok()) return s;
+    std::erase_if(model_.features, [id](const Feature& f) { return f.id == id; });
+    health_.forget(id);
+    ++dropped_;
+  }
   std::vector<int> grown;
   reregisterer_.update(frame, pose.right_from_model, predictor_.predict(frame.index + 1),
                        pose.confidence, &model_, &grown);
@@ -153,7 +164,7 @@ Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
     for (int id : diagnostics_.extension.new_ids)
       if (Status s = bank_.sync(*model_.find_feature(id), kernel); !s.ok()) return s;
   }
-  ba_->after_frame(frame.index, diagnostics_.tracked, pose,
+  ba_->after_frame(frame.index, diagnostics_.used, pose,
                    diagnostics_.extended ? diagnostics_.extension.keyframe : -1, &model_);
   return Status::Ok();
 }
@@ -172,11 +183,13 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
   diagnostics_ = FrameDiagnostics{};
   diagnostics_.tracked =
       collect_tracked_features(rig_, model_, req.slots, results, options_.track_threshold);
-  const TrackedFeatures& tracked = diagnostics_.tracked;
-  out.n_features = tracked.n_features;
-
-  diagnostics_.pose = estimate_stereo_pose(rig_, tracked.camera[0], tracked.camera[1],
-                                           options_.pose, rng_, &req.predicted);
+  out.n_features = diagnostics_.tracked.n_features;
+  // Features whose residual history says they move against the skull stay out of the pose.
+  diagnostics_.used = select_tracked_features(
+      diagnostics_.tracked, [this](int id) { return !health_.demoted(id); });
+  const TrackedFeatures& used = diagnostics_.used;
+  diagnostics_.pose = estimate_stereo_pose(rig_, used.camera[0], used.camera[1], options_.pose,
+                                           rng_, &req.predicted);
   const StereoPoseResult& pose = diagnostics_.pose;
   const bool plausible =
       pose.success && rotation_angle_deg(pose.right_from_model.R, req.predicted.R) <=

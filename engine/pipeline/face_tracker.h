@@ -33,6 +33,7 @@
 #include "engine/pipeline/tracking_state.h"
 #include "engine/pose/pose.h"
 #include "engine/pose/stereo_pose.h"
+#include "engine/track/feature_health.h"
 #include "engine/track/pose_predictor.h"
 #include "engine/track/reregisterer.h"
 #include "engine/track/texture_bank.h"
@@ -59,13 +60,16 @@ struct TrackerStats {
   int frames = 0, frames_with_pose = 0;
   int extensions = 0;       // §5.4.1 extensions of the current model
   int features = 0;         // features of the current model
+  int demoted = 0;          // of them, kept out of the pose by their residual history
+  int dropped = 0;          // features dropped from the model after a long demotion
   BaStats ba;               // §5.4.2 runs of the current model
   InitOutcome last_init = InitOutcome::kNoFace;  // why the last initialisation attempt ended
 };
 
 // What the last finish() saw, for tests and diagnostics.
 struct FrameDiagnostics {
-  TrackedFeatures tracked;  // correspondences per camera
+  TrackedFeatures tracked;  // correspondences per camera, demoted features included
+  TrackedFeatures used;     // what the pose used: the demoted features left out
   StereoPoseResult pose;    // the robust pose (inlier masks per camera)
   bool extended = false;    // the model was extended at this frame
   ExtensionReport extension;
@@ -109,6 +113,8 @@ class FaceTracker {
   PosePredictor predictor_;
   Reregisterer reregisterer_;
   ModelExtender extender_;
+  FeatureHealth health_;
+  int dropped_ = 0;
   std::unique_ptr<BaScheduler> ba_;
   TrackingStateMachine state_;
   FrameDiagnostics diagnostics_;

@@ -9,6 +9,7 @@
 #include "engine/match/grid_corners.h"
 #include "engine/match/patch.h"
 #include "engine/match/stereo_matcher.h"
+#include "engine/model/face_regions.h"
 #include "engine/model/model_builder.h"
 #include "engine/pipeline/tracker_options.h"
 
@@ -80,9 +81,15 @@ Status initialise_model(const StereoRig& rig, const TrackerOptions& o, FaceDetec
   if (static_cast<int>(candidates.size()) < o.model.min_features)
     return done(InitOutcome::kFewMatches);
   FaceModel built;
+  ModelBuildReport report;
   // build_face_model's errors are properties of the candidates (too few, no cylinder).
-  if (!build_face_model(rig, candidates, frame.index, o.model, rng, &built).ok())
+  if (!build_face_model(rig, candidates, frame.index, o.model, rng, &built, &report).ok())
     return done(InitOutcome::kModelRejected);
+  // The rigid / deformable prior of each feature from its place in the detected face.
+  for (size_t i = 0; i < candidates.size(); ++i)
+    if (Feature* f = built.find_feature(report.feature_id[i]))
+      f->region = region_in_face_box(candidates[i].right_px, boxes->right_detected);
+  built.lower_face_y_mm = lower_face_height_mm(rig, built, boxes->right_detected);
   // §4.1 assumes the driver looks at the rig. Viola-Jones also fires on heads turned by
   // 30-40 deg, and a model built there would carry that rotation as its reference. On a
   // turned head the facial features (what the detector boxes) move off the head's axis

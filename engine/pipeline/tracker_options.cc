@@ -8,7 +8,7 @@ Status TrackerOptions::Check() const {
   if (search_radius_px < 1 || reacquire_radius_factor < 1 || grid_cells < 1 ||
       corners_per_cell < 1 || min_inliers < 4)
     return Status::Error("search radius, grid and inlier minimum must be positive");
-  for (const Status& s : {textures.Check(), reregister.Check(), extension.Check(), ba.Check(), model.Check(),
+  for (const Status& s : {textures.Check(), reregister.Check(), extension.Check(), ba.Check(), health.Check(), model.Check(),
                           pose.Check(), state.Check()})
     if (!s.ok()) return s;
   return Status::Ok();

@@ -10,6 +10,7 @@
 #include "engine/pipeline/ba_scheduler.h"
 #include "engine/pipeline/tracking_state.h"
 #include "engine/pose/stereo_pose.h"
+#include "engine/track/feature_health.h"
 #include "engine/track/reregisterer.h"
 #include "engine/track/texture_bank.h"
 
@@ -40,6 +41,7 @@ struct TrackerOptions {
   ReregisterOptions reregister;        // §5.2
   ModelExtensionOptions extension;     // §5.4.1
   BaScheduleOptions ba;                // §5.4.2, off the frame path
+  FeatureHealthOptions health;         // features that move against the skull
 
   // The joint stereo LM over both cameras' inliers: measured better than the thesis'
   // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).

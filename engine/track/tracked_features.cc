@@ -44,4 +44,25 @@ TrackedFeatures collect_tracked_features(const StereoRig& rig, const FaceModel& 
   return out;
 }
 
+TrackedFeatures select_tracked_features(const TrackedFeatures& t,
+                                        const std::function<bool(int)>& keep) {
+  TrackedFeatures out;
+  std::vector<int> kept;
+  for (int c = 0; c < 2; ++c) {
+    out.camera[c].focal_px = t.camera[c].focal_px;
+    for (size_t i = 0; i < t.feature_ids[c].size(); ++i) {
+      if (!keep(t.feature_ids[c][i])) continue;
+      out.camera[c].model_points.push_back(t.camera[c].model_points[i]);
+      out.camera[c].normalized_points.push_back(t.camera[c].normalized_points[i]);
+      out.feature_ids[c].push_back(t.feature_ids[c][i]);
+      out.pixels[c].push_back(t.pixels[c][i]);
+      out.scores[c].push_back(t.scores[c][i]);
+      kept.push_back(t.feature_ids[c][i]);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  out.n_features = static_cast<int>(std::unique(kept.begin(), kept.end()) - kept.begin());
+  return out;
+}
+
 }  // namespace gazeflow

@@ -2,6 +2,7 @@
 // (§5.1): per feature and camera the cluster texture that correlates best (eq. 5.7), accepted
 // when every size clears the tracking threshold h_tc (eq. 4.9, 0.7 for tracking).
 #pragma once
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -34,5 +35,9 @@ struct TrackedFeatures {
 TrackedFeatures collect_tracked_features(const StereoRig& rig, const FaceModel& model,
                                          std::span<const TrackSlot> slots,
                                          std::span<const NccResult> results, float threshold);
+
+// The observations of `tracked` whose feature `keep` accepts (same order).
+TrackedFeatures select_tracked_features(const TrackedFeatures& tracked,
+                                        const std::function<bool(int feature_id)>& keep);
 
 }  // namespace gazeflow

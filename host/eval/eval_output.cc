@@ -91,6 +91,11 @@ std::string eval_report_json(const EvalReport& r) {
   w.key("recover_mean_s").value(r.loss.recover_mean_s);
   w.key("recover_max_s").value(r.loss.recover_max_s);
   w.end_object();
+  w.key("return_to_frontal").begin_object();
+  w.key("excursion_deg").value(r.frontal_return.excursion_deg);
+  w.key("frames").value(r.frontal_return.frames);
+  w.key("mean_err_deg").value(r.frontal_return.mean_err_deg);
+  w.end_object();
   w.key("zones");
   if (!r.zones.available) {
     w.null();
@@ -162,6 +167,10 @@ std::string format_eval_table(const EvalReport& r) {
   append(&o, "  %s loss events, %s recovered, recovery mean %s s max %s s\n",
          std::to_string(r.loss.events), std::to_string(r.loss.recovered),
          fmt(r.loss.recover_mean_s), fmt(r.loss.recover_max_s));
+  if (r.frontal_return.frames > 0)
+    append(&o, "back to frontal after a %s deg excursion: mean error %s deg (%s frames)\n",
+           fmt(r.frontal_return.excursion_deg, "%.0f"), fmt(r.frontal_return.mean_err_deg),
+           std::to_string(r.frontal_return.frames));
   if (r.zones.available) {
     append(&o, "zone accuracy: %s%% of %s frames with a true zone\n",
            fmt(100 * r.zones.accuracy, "%.1f"), std::to_string(r.zones.frames));

@@ -19,6 +19,10 @@ struct EvalOptions {
   // An estimated blink matches a true one when their frame runs overlap after growing
   // each by this many frames (eyelid estimates lag or lead the truth slightly).
   int blink_match_tolerance_frames = 2;
+  // Return to frontal (FrontalReturnEval): scored after an excursion of at least
+  // min_excursion_deg, on frames whose true relative rotation is below frontal_deg.
+  double min_excursion_deg = 45.0;
+  double frontal_deg = 3.0;
   Status Check() const;
 };
 
@@ -46,6 +50,14 @@ struct LossEval {
   int events = 0;     // maximal runs of lost frames
   int recovered = 0;  // runs followed by a good frame
   double recover_mean_s = std::nan(""), recover_max_s = std::nan("");
+};
+
+// Drift (issue 7): after the widest excursion of the session, how far the pose is from the
+// truth once the head is frontal again (true relative rotation below frontal_deg).
+struct FrontalReturnEval {
+  double excursion_deg = std::nan("");  // the widest true relative rotation after init
+  int frames = 0;                       // frontal frames after it, with a pose
+  double mean_err_deg = std::nan("");   // their mean geodesic error
 };
 
 struct ZoneEval {
@@ -79,6 +91,7 @@ struct EvalReport {
   ErrorStats geodesic_deg;
   TranslationEval translation;
   LossEval loss;
+  FrontalReturnEval frontal_return;  // scored only after an excursion >= min_excursion_deg
   ZoneEval zones;
   BlinkEval blinks;
 };

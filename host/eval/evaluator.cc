@@ -47,6 +47,8 @@ Status EvalOptions::Check() const {
     return Status::Error("blink_eye_open_below must be in (0, 1]");
   if (blink_match_tolerance_frames < 0)
     return Status::Error("blink_match_tolerance_frames must be >= 0");
+  if (!(min_excursion_deg > 0) || !(frontal_deg > 0))
+    return Status::Error("min_excursion_deg and frontal_deg must be > 0");
   return Status::Ok();
 }
 
@@ -82,6 +84,7 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
 
   BinAccumulator yaw(thesis_yaw_bins()), pitch(thesis_pitch_bins()), roll(thesis_roll_bins());
   std::vector<double> geodesic, times, truth_open, est_open;
+  std::vector<double> true_angle, frame_err;  // per frame after init: |R_gt_rel|, error or NaN
   std::vector<bool> lost;
   std::vector<std::string> truth_zone, est_zone;
   std::vector<TranslationSample> translation;
@@ -92,6 +95,10 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
     const PoseRow* p = pit == pose_at.end() ? nullptr : pit->second;
     ++r.frames_after_init;
     bool good = false;
+    true_angle.push_back(have_model ? rotation_angle_deg(relative_rotation(truth_rotation(t), R_init),
+                                                         cv::Matx33d::eye())
+                                    : 0.0);
+    frame_err.push_back(std::nan(""));
     // A row claiming success without a full rotation is a failed frame, not a crash.
     if (have_model && p && p->success && finite3(p->yaw_deg, p->pitch_deg, p->roll_deg)) {
       ++r.success_frames;
@@ -104,6 +111,7 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
       const YawPitchRoll est = ypr_from_rotation(R_est);
       const double err = rotation_angle_deg(R_est, R_gt_rel);
       geodesic.push_back(err);
+      frame_err.back() = err;
       yaw.add(gt.yaw_deg, est.yaw_deg);  // Table 7.1: each angle binned by its own range
       pitch.add(gt.pitch_deg, est.pitch_deg);
       roll.add(gt.roll_deg, est.roll_deg);
@@ -126,6 +134,7 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
   r.geodesic_deg = summarize_errors(std::move(geodesic));
   r.translation = translation_errors(translation);
   r.loss = loss_and_recovery(times, lost);
+  r.frontal_return = frontal_return(true_angle, frame_err, options);
 
   const bool truth_zones = std::any_of(truth.begin(), truth.end(),
                                        [](const TruthRow& t) { return !t.zone.empty(); });

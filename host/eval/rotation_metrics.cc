@@ -1,6 +1,7 @@
 // Table 7.1 binning and relative ground-truth rotation.
 #include "host/eval/rotation_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gazeflow {
@@ -60,6 +61,26 @@ std::vector<BinError> BinAccumulator::result() const {
   auto out = bins_;
   for (size_t i = 0; i < out.size(); ++i)
     if (out[i].frames > 0) out[i].mean_abs_err = sums_[i] / out[i].frames;
+  return out;
+}
+
+FrontalReturnEval frontal_return(const std::vector<double>& true_angle,
+                                 const std::vector<double>& err, const EvalOptions& options) {
+  FrontalReturnEval out;
+  if (true_angle.empty()) return out;
+  out.excursion_deg = *std::max_element(true_angle.begin(), true_angle.end());
+  if (!(out.excursion_deg >= options.min_excursion_deg)) return out;
+  // After the last frame at least min_excursion_deg out: the way back and what follows.
+  size_t last_out = 0;
+  for (size_t i = 0; i < true_angle.size(); ++i)
+    if (true_angle[i] >= options.min_excursion_deg) last_out = i;
+  double sum = 0;
+  for (size_t i = last_out; i < true_angle.size(); ++i) {
+    if (true_angle[i] >= options.frontal_deg || std::isnan(err[i])) continue;
+    sum += err[i];
+    ++out.frames;
+  }
+  if (out.frames) out.mean_err_deg = sum / out.frames;
   return out;
 }
 

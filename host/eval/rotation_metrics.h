@@ -24,6 +24,11 @@ std::vector<BinError> thesis_roll_bins();
 
 // Accumulates one frame: |true_deg| picks the bin, |est_deg - true_deg| (wrapped) is the
 // error. Angles outside every bin are not counted.
+// Return to frontal after the widest excursion (FrontalReturnEval): true_angle_deg[i] is the
+// true relative rotation of frame i after init, err_deg[i] its geodesic error (NaN: no pose).
+FrontalReturnEval frontal_return(const std::vector<double>& true_angle_deg,
+                                 const std::vector<double>& err_deg, const EvalOptions& options);
+
 class BinAccumulator {
  public:
   explicit BinAccumulator(std::vector<BinError> bins);

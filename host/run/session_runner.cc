@@ -110,6 +110,14 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     sum.models_built = st.models_built;
     sum.losses = st.losses;
     sum.reacquired = st.reacquired;
+    sum.model_features = st.features;
+    sum.extensions = st.extensions;
+    sum.ba_runs = st.ba.runs;
+    sum.ba_keyframes = st.ba.keyframes;
+    sum.ba_solve_ms = st.ba.solve_ms;
+    sum.ba_last_rms_px = st.ba.last_rms_px;
+    sum.ba_stopped = st.ba.stopped;
+    sum.reregister = options.reregister == ReregisterPolicy::kMixedView ? "mixed" : "step";
     sum.backend = std::string(backend_name(kernels.backend));
     sum.device = kernels.device;
     sum.pose_solver = pose_solver_name(options.pose_solver);

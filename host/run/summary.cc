@@ -24,6 +24,14 @@ std::string summary_json(const RunSummary& s) {
   w.key("in_flight").value(s.in_flight);
   w.key("wall_s").value(s.wall_s);
   w.key("fps").value(s.fps);
+  w.key("model_features").value(s.model_features);
+  w.key("extensions").value(s.extensions);
+  w.key("ba_runs").value(s.ba_runs);
+  w.key("ba_keyframes").value(s.ba_keyframes);
+  w.key("ba_solve_ms").value(s.ba_solve_ms);
+  w.key("ba_last_rms_px").value(s.ba_last_rms_px);
+  w.key("ba_stopped").value(s.ba_stopped);
+  w.key("reregister").value(s.reregister);
   if (!s.error.empty()) w.key("error").value(s.error);
   w.end_object();
   return w.str();

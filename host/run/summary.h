@@ -23,6 +23,14 @@ struct RunSummary {
   double wall_s = 0;  // first frame read to last row written
   double fps = 0;     // frames / wall_s
   std::string error;  // why the session stopped early; empty when it did not
+  // The model at the end (docs/pipeline.md): features, §5.4.1 extensions, and the §5.4.2
+  // bundle adjustment — runs, keyframes, solver time (ms, all runs), last RMS (px), whether
+  // it had stopped (the model stopped changing).
+  int model_features = 0, extensions = 0;
+  int ba_runs = 0, ba_keyframes = 0;
+  double ba_solve_ms = 0, ba_last_rms_px = 0;
+  bool ba_stopped = false;
+  std::string reregister;  // mixed | step
 };
 
 std::string summary_json(const RunSummary& s);
