@@ -1,12 +1,13 @@
 // End-to-end pipeline throughput on a simulated 1392x1040 `driving` session (rendered into a
 // temp dir at start): decoding alone (SessionReader), one session through the session graph
 // with the CPU and the Vulkan kernels (decoding included), 4 sessions in one graph vs 1
-// (aggregate throughput), tracking alone on frames decoded beforehand, and peak RSS per
-// session. Summary to perf/results/pipeline.json.
+// (aggregate throughput), one session without bundle adjustment (what BA costs on the frame
+// path), tracking alone on frames decoded beforehand, and peak RSS per session. Prints the
+// summary JSON; writes it only where told.
 //
 // Environment: GAZEFLOW_BENCH_FRAMES (default 60), GAZEFLOW_BENCH_SESSION (an existing
-// session dir instead of rendering), GAZEFLOW_BENCH_JSON (output path),
-// GAZEFLOW_BENCH_SOFTWARE_VULKAN=1 (measure Vulkan on lavapipe too).
+// session dir instead of rendering), GAZEFLOW_BENCH_JSON (write the summary there, e.g.
+// perf/results/pipeline.json), GAZEFLOW_BENCH_SOFTWARE_VULKAN=1 (measure Vulkan on lavapipe).
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -44,6 +45,9 @@ struct Measure {
   double fps = 0;  // frames / wall_s (aggregate)
   double rss_mb_per_session = 0;
   BatchStats batch;
+  int ba_runs = 0;         // over all sessions
+  double ba_solve_ms = 0;  // total solver time of those runs
+  int extensions = 0;
 };
 std::map<std::string, Measure> g_results;
 fs::path g_tmp;
@@ -191,7 +195,7 @@ void bench_tracking_only(benchmark::State& state) {
   g_results["tracking_only"] = m;
 }
 
-void bench_pipeline(benchmark::State& state, Backend backend, int sessions) {
+void bench_pipeline(benchmark::State& state, Backend backend, int sessions, bool ba) {
   const std::string& dir = session_dir();
   KernelSet kernels;
   // Vulkan means a hardware GPU (what `auto` picks); a software rasteriser (lavapipe) only
@@ -206,7 +210,8 @@ void bench_pipeline(benchmark::State& state, Backend backend, int sessions) {
     state.SkipWithError(("no hardware Vulkan GPU: " + kernels.log).c_str());
     return;
   }
-  const std::string name = std::string(backend_name(backend)) + "_" + std::to_string(sessions);
+  const std::string name = std::string(backend_name(backend)) + "_" + std::to_string(sessions) +
+                           (ba ? "" : "_no_ba");
   Measure m;
   m.device = kernels.device;
   m.sessions = sessions;
@@ -217,6 +222,7 @@ void bench_pipeline(benchmark::State& state, Backend backend, int sessions) {
     RunOptions o;
     o.backend = backend;
     o.jobs = sessions;
+    o.bundle_adjustment = ba;
     std::vector<SessionReport> reports;
     reset_peak_rss();
     const double base_mb = proc_status_mb("VmRSS");
@@ -228,13 +234,17 @@ void bench_pipeline(benchmark::State& state, Backend backend, int sessions) {
       state.SkipWithError(s.message().c_str());
       return;
     }
-    m.frames = 0;
+    m.frames = m.ba_runs = m.extensions = 0;
+    m.ba_solve_ms = 0;
     for (const auto& r : reports) {
       if (r.exit_code != kExitOk) {
         state.SkipWithError(r.message.c_str());
         return;
       }
       m.frames += r.summary.frames;
+      m.ba_runs += r.summary.ba_runs;
+      m.ba_solve_ms += r.summary.ba_solve_ms;
+      m.extensions += r.summary.extensions;
     }
   }
   m.ok = true;
@@ -244,6 +254,8 @@ void bench_pipeline(benchmark::State& state, Backend backend, int sessions) {
   state.counters["peak_rss_mb_per_session"] = m.rss_mb_per_session;
   state.counters["kernel_dispatches"] = static_cast<double>(m.batch.dispatches);
   state.counters["kernel_requests"] = static_cast<double>(m.batch.requests);
+  state.counters["ba_runs"] = m.ba_runs;
+  state.counters["ba_ms_per_run"] = m.ba_runs ? m.ba_solve_ms / m.ba_runs : 0;
   g_results[name] = m;
 }
 
@@ -267,6 +279,9 @@ void write_measure(json::JsonWriter& w, const char* key, const std::string& name
     w.key("kernel_requests").value(m.batch.requests);
     w.key("kernel_dispatches").value(m.batch.dispatches);
     w.key("max_requests_per_dispatch").value(m.batch.max_requests);
+    w.key("extensions").value(m.extensions);
+    w.key("ba_runs").value(m.ba_runs);
+    w.key("ba_ms_per_run").value(m.ba_runs ? m.ba_solve_ms / m.ba_runs : std::nan(""));
   }
   w.end_object();
 }
@@ -292,8 +307,11 @@ int main(int argc, char** argv) {
     for (int n : {1, 4})
       benchmark::RegisterBenchmark(
           ("pipeline/" + std::string(backend_name(b)) + "/sessions:" + std::to_string(n)).c_str(),
-          bench_pipeline, b, n)
+          bench_pipeline, b, n, true)
           ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RegisterBenchmark("pipeline/cpu/sessions:1/ba:off", bench_pipeline, Backend::kCpu, 1,
+                               false)
+      ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
 
@@ -307,19 +325,22 @@ int main(int argc, char** argv) {
   write_measure(w, "cpu_tracking_only_predecoded", "tracking_only");
   write_measure(w, "cpu_1_session", "cpu_1");
   write_measure(w, "cpu_4_sessions", "cpu_4");
+  write_measure(w, "cpu_1_session_no_ba", "cpu_1_no_ba");
+  w.key("everything_vs_no_ba_cpu_1_session").value(ratio("cpu_1", "cpu_1_no_ba"));
   write_measure(w, "vulkan_1_session", "vulkan_1");
   write_measure(w, "vulkan_4_sessions", "vulkan_4");
   w.key("batch4_vs_1_aggregate_ratio_cpu").value(ratio("cpu_4", "cpu_1"));
   w.key("batch4_vs_1_aggregate_ratio_vulkan").value(ratio("vulkan_4", "vulkan_1"));
   w.key("vulkan_vs_cpu_1_session").value(ratio("vulkan_1", "cpu_1"));
   w.end_object();
-  std::printf("%s", w.str().c_str());
+  std::printf("%s\n", w.str().c_str());
   const char* out = std::getenv("GAZEFLOW_BENCH_JSON");
-  const std::string path = out ? out : std::string(GAZEFLOW_SOURCE_DIR) + "/perf/results/pipeline.json";
-  if (Status s = write_file_atomic(path, w.str()); !s.ok())
-    std::fprintf(stderr, "bench_pipeline: %s\n", s.message().c_str());
-  else
-    std::printf("wrote %s\n", path.c_str());
+  if (out && *out && !g_results.empty()) {
+    if (Status s = write_file_atomic(out, w.str()); !s.ok())
+      std::fprintf(stderr, "bench_pipeline: %s\n", s.message().c_str());
+    else
+      std::printf("wrote %s\n", out);
+  }
   std::error_code ec;
   fs::remove_all(g_tmp, ec);
   return 0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "engine/track/patch_warp.h"
+
 namespace gazeflow {
 
 MultisizeRuleOptions StereoMatchOptions::multisize() const {
@@ -61,7 +63,7 @@ Status run_searches(NccKernel& k, const cv::Mat& image, const std::vector<Search
 Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
                     std::span<const cv::Point2f> points, const WindowFn& forward,
                     const WindowFn& backward, const StereoMatchOptions& o,
-                    std::vector<StereoMatch>* matches) {
+                    std::vector<StereoMatch>* matches, const PatchWarpFn& warp) {
   if (Status s = o.Check(); !s.ok()) return s;
   const MultisizeRuleOptions rule = o.multisize();
   const int side = o.sizes.back();
@@ -72,10 +74,20 @@ Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
   };
 
   std::vector<Search> fwd;
+  std::vector<cv::Matx22d> warps;  // per forward search; identity when unwarped
   for (size_t i = 0; i < points.size(); ++i) {
     (*matches)[i].src = points[i];
     cv::Mat patch = cut_patch(src, points[i], side);
     if (patch.empty()) continue;
+    cv::Matx22d A = cv::Matx22d::eye();
+    if (warp && warp(i, &A) && cv::determinant(A) > 1e-3) {
+      cv::Mat warped;
+      warp_texture(patch, A, &warped);
+      patch = warped;
+    } else {
+      A = cv::Matx22d::eye();
+    }
+    warps.push_back(A);
     int id;
     if (Status s = kernel.add_texture({patch, o.sizes}, &id); !s.ok()) {
       release();
@@ -113,6 +125,11 @@ Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
     if (patch.empty()) {
       m.reject = MatchReject::kInconsistent;
       continue;
+    }
+    if (warps[i] != cv::Matx22d::eye()) {
+      cv::Mat warped;
+      warp_texture(patch, warps[i].inv(), &warped);
+      patch = warped;
     }
     int id;
     if (Status s = kernel.add_texture({patch, o.sizes}, &id); !s.ok()) {

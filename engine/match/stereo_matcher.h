@@ -54,12 +54,19 @@ struct StereoMatch {
 // cover a slanted epipolar band).
 using WindowFn = std::function<std::vector<cv::Rect>(const cv::Point2f&)>;
 
+// The affine map of point i's surface from the destination view to the source view (the
+// inverse warp A of eq. 5.3, engine/track/patch_warp.h); false: match unwarped.
+using PatchWarpFn = std::function<bool(size_t point, cv::Matx22d* A)>;
+
 // Matches every point of `points` (in `src`) into `dst`. Two kernel batches: forward for
 // all features, then backward for the candidates. Textures are added to the kernel's
-// atlas and removed again before returning.
+// atlas and removed again before returning. With `warp`, each texture is warped into the
+// other view before it is searched (§5.1.1 applied to stereo: on a slanted surface the two
+// cameras see a patch foreshortened differently, which biases the peak), and the back-match
+// texture by the inverse.
 Status match_stereo(NccKernel& kernel, const cv::Mat& src, const cv::Mat& dst,
                     std::span<const cv::Point2f> points, const WindowFn& forward,
                     const WindowFn& backward, const StereoMatchOptions& options,
-                    std::vector<StereoMatch>* matches);
+                    std::vector<StereoMatch>* matches, const PatchWarpFn& warp = {});
 
 }  // namespace gazeflow

@@ -13,6 +13,7 @@
 #include "engine/geometry/triangulation.h"
 #include "engine/match/grid_corners.h"
 #include "engine/match/patch.h"
+#include "engine/track/patch_warp.h"
 #include "engine/track/view_direction.h"
 
 namespace gazeflow {
@@ -68,6 +69,24 @@ Region search_region(const StereoRig& rig, const FaceModel& m, const Pose& pose,
     region.box[c] = cv::boundingRect(region.hull[c]) & image;
   }
   return region;
+}
+
+// Where the right camera's ray through `pixel` meets the model cylinder first (model frame),
+// and the cylinder's outward normal there: the surface a new feature's textures show.
+bool cylinder_point(const StereoRig& rig, const Pose& pose, double radius, const cv::Point2d& pixel,
+                    cv::Vec3d* X, cv::Vec3d* normal) {
+  const cv::Point2d n = undistort_to_normalized(rig.right, pixel);
+  const cv::Vec3d o = pose.R.t() * (-pose.t), d = pose.R.t() * cv::Vec3d(n.x, n.y, 1);
+  // |(o + s d)_xz| = radius
+  const double a = d[0] * d[0] + d[2] * d[2], b = 2 * (o[0] * d[0] + o[2] * d[2]),
+               c = o[0] * o[0] + o[2] * o[2] - radius * radius;
+  const double disc = b * b - 4 * a * c;
+  if (a < 1e-12 || disc < 0) return false;
+  const double s = (-b - std::sqrt(disc)) / (2 * a);
+  if (s <= 0) return false;
+  *X = o + s * d;
+  *normal = cv::Vec3d((*X)[0], 0, (*X)[2]) / radius;
+  return true;
 }
 
 }  // namespace
@@ -140,9 +159,20 @@ Status ModelExtender::extend(const StereoFrame& frame, const Pose& pose, NccKern
   StereoMatchOptions mo;
   mo.sizes = stereo_.sizes;
   mo.min_size_score = stereo_.threshold;
+  mo.rule = stereo_.rule;
+  // Each texture warped to the left camera's view of the cylinder surface under it: at a
+  // turn the two cameras see the side of the head foreshortened by different amounts.
+  const double radius = model->cylinder.radius_mm > 0 ? model->cylinder.radius_mm : 75;
+  PatchWarpFn warp;
+  if (options_.warp_stereo)
+    warp = [&](size_t i, cv::Matx22d* A) {
+      cv::Vec3d X, n;
+      return cylinder_point(rig_, pose, radius, corners[i], &X, &n) &&
+             texture_warp(rig_, X, n, Camera::kRight, pose, Camera::kLeft, pose, A);
+    };
   std::vector<StereoMatch> matches;
   if (Status s = match_stereo(kernel, frame.right, frame.left, corners, forward, backward, mo,
-                              &matches);
+                              &matches, warp);
       !s.ok())
     return Status::Error("model extension: " + s.message());
 

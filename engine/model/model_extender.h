@@ -54,6 +54,9 @@ struct ModelExtensionOptions {
   double max_reprojection_px = 2.0;
   double min_point_separation_mm = 4;
   int max_new_features = 40;  // per extension (the best-correlating ones)
+  // Warp each right texture to the left camera's view of the model cylinder before the
+  // stereo search (the two cameras see the turned side foreshortened differently).
+  bool warp_stereo = true;
 
   Status Check() const;
 };
@@ -67,11 +70,15 @@ struct ExtensionReport {
   int keyframe = -1;     // the keyframe holding their observations
 };
 
-// The stereo matcher's sizes, threshold and the texture side (creation's settings).
+// The stereo matcher's sizes, threshold, multisize rule and the texture side.
 struct StereoSettings {
   std::vector<int> sizes{25, 61, 91};
   float threshold = 0.5f;
   int texture_side = 61;
+  // A head seen at 40-90 deg is a slanted surface with depth edges (nose, cheek and ear
+  // against the background), where the 91 px patch locks onto another surface: the sizes'
+  // peaks must agree (engine/match/multisize_rule.h).
+  MultisizeRule rule = MultisizeRule::kConsistent;
 };
 
 class ModelExtender {

@@ -2,10 +2,14 @@
 // correspondences, robust pose, plausibility, state transition and model updates.
 #include "engine/pipeline/face_tracker.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine/geometry/projection.h"
 #include "engine/pipeline/face_detector.h"
 #include "engine/pose/stereo_pose.h"
 #include "engine/track/reacquisition.h"
+#include "engine/track/view_direction.h"
 
 namespace gazeflow {
 
@@ -28,7 +32,8 @@ FaceTracker::FaceTracker(const StereoRig& rig, const TrackerOptions& options)
       bank_(rig, options.textures),
       reregisterer_(rig, options.reregister, options.track_sizes().back()),
       extender_(rig, options.extension,
-                {options.stereo_sizes, options.stereo_threshold, options.track_sizes().back()}),
+                {options.extension_stereo_sizes, options.stereo_threshold,
+                 options.track_sizes().back()}),
       health_(rig, options.health),
       state_(options.state) {}
 
@@ -131,7 +136,9 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
   req->reacquire = state_.state() == TrackerState::kLost ||
                    state_.state() == TrackerState::kReacquiring;
   req->predicted = req->reacquire
-                       ? reacquisition_hypothesis(model_, predictor_.last(), state_.lost_frames())
+                       ? reacquisition_hypothesis(model_, predictor_.last(), state_.lost_frames(),
+                                                  state_.state() == TrackerState::kLost,
+                                                  options_.reacquisition)
                        : predictor_.predict(frame.index);
   const int radius =
       options_.search_radius_px * (req->reacquire ? options_.reacquire_radius_factor : 1);
@@ -169,6 +176,26 @@ Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
   return Status::Ok();
 }
 
+void FaceTracker::camera_weights(const TrackedFeatures& used, const Pose& pose, double w[2]) const {
+  for (int c = 0; c < 2; ++c) {
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < used.feature_ids[c].size(); ++i) {
+      const Feature* f = model_.find_feature(used.feature_ids[c][i]);
+      const int k = used.textures[c][i];
+      if (!f || k < 0 || k >= static_cast<int>(f->cluster.size())) continue;
+      const Texture& t = f->cluster[k];
+      sum += angle_between_deg(view_direction(rig_, f->position, static_cast<Camera>(c), pose),
+                               view_direction(rig_, f->position, t.camera, t.right_from_model));
+      ++n;
+    }
+    const double m = n ? sum / n : 0;
+    w[c] = 1 / (1 + std::pow(m / options_.view_weight_scale_deg, 2));
+  }
+  const double top = std::max(w[0], w[1]);
+  for (int c = 0; c < 2; ++c) w[c] /= top;
+}
+
 Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const TrackRequest& req,
                            std::span<const NccResult> results, FrameResult* result) {
   ++frames_;
@@ -188,8 +215,10 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
   diagnostics_.used = select_tracked_features(
       diagnostics_.tracked, [this](int id) { return !health_.demoted(id); });
   const TrackedFeatures& used = diagnostics_.used;
+  double weights[2] = {1, 1};
+  if (options_.view_weight_scale_deg > 0) camera_weights(used, req.predicted, weights);
   diagnostics_.pose = estimate_stereo_pose(rig_, used.camera[0], used.camera[1], options_.pose,
-                                           rng_, &req.predicted);
+                                           rng_, &req.predicted, weights);
   const StereoPoseResult& pose = diagnostics_.pose;
   const bool plausible =
       pose.success && rotation_angle_deg(pose.right_from_model.R, req.predicted.R) <=

@@ -101,6 +101,8 @@ class FaceTracker {
   Status try_initialise(const StereoFrame& frame, NccKernel& kernel, bool* built);
   // Jobs for every visible feature in both cameras around `pose`.
   Status add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* request);
+  // §5.3 per-camera trust from how well each camera's textures match its view.
+  void camera_weights(const TrackedFeatures& used, const Pose& pose, double w[2]) const;
   // After a tracked pose: re-registering, model extension and their atlas uploads.
   Status update_model(const StereoFrame& frame, NccKernel& kernel, const StereoPoseResult& pose);
 

@@ -11,6 +11,7 @@
 #include "engine/pipeline/tracking_state.h"
 #include "engine/pose/stereo_pose.h"
 #include "engine/track/feature_health.h"
+#include "engine/track/reacquisition.h"
 #include "engine/track/reregisterer.h"
 #include "engine/track/texture_bank.h"
 
@@ -40,21 +41,35 @@ struct TrackerOptions {
   int reacquire_radius_factor = 3;     // windows this many times wider while lost
   ReregisterOptions reregister;        // §5.2
   ModelExtensionOptions extension;     // §5.4.1
+  // Stereo sizes of extension: the tracking sizes. On the slanted side of a turned head the
+  // 91 px patch spans surfaces at other depths; 21/41/61 halved the depth errors of new
+  // points at 61-90 deg of yaw (tests/engine/model/model_extender_test.cc).
+  std::vector<int> extension_stereo_sizes{21, 41, 61};
   BaScheduleOptions ba;                // §5.4.2, off the frame path
   FeatureHealthOptions health;         // features that move against the skull
 
   // The joint stereo LM over both cameras' inliers: measured better than the thesis'
   // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).
+  // The adaptive inlier gate (3x the median residual, at least 1 px) keeps a talking mouth or
+  // a moving eye out of the final solve at frontal views (docs/pipeline.md).
   StereoPoseOptions pose = [] {
     StereoPoseOptions o;
     o.fusion = StereoFusion::kJointLm;
+    o.adaptive_inlier_factor = 3;
     return o;
   }();
+  // §5.3: while the head turns the pose comes mainly from the camera that tracks with
+  // textures seen from its current view (the other one anticipates); when static, both
+  // count alike. Each camera's observations weigh 1 / (1 + (m / view_weight_scale_deg)^2),
+  // m its mean angle between its view of a feature and the view of the texture that matched
+  // it. 0 = equal weights.
+  double view_weight_scale_deg = 0;
   int min_inliers = 12;                // fewer -> frame lost (success = 0)
   // A pose this far (deg) from the constant-velocity prediction is a tracking failure, not
   // a head movement: 30 fps heads turn < 200 deg/s (§7.4), so a few deg per frame.
   double max_rotation_jump_deg = 20;
   TrackingStateOptions state;          // loss, re-acquisition, re-initialisation
+  ReacquisitionOptions reacquisition;  // the views searched while re-acquiring
   uint32_t seed = 1;                   // RANSAC and cylinder-fit RNG (deterministic)
 
   // The tracking sizes (the textures' NCC sizes).

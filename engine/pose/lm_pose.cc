@@ -12,10 +12,14 @@ namespace {
 
 using Solver = ceres::TinySolver<ReprojectionCost>;
 
-// Per-observation reprojection distance (px) of the weighted residual vector.
+// Per-observation reprojection distance (px) of the residual vector, without the view weights
+// (IRLS weights are 1 when this is called).
 void distances(const ReprojectionCost& cost, const Eigen::VectorXd& r, std::vector<double>* d) {
   d->resize(cost.num_observations());
-  for (int k = 0; k < cost.num_observations(); ++k) (*d)[k] = std::sqrt(r[2 * k] * r[2 * k] + r[2 * k + 1] * r[2 * k + 1]);
+  for (int k = 0; k < cost.num_observations(); ++k) {
+    const double w = cost.view_sqrt_weight(cost.observations()[k].view);
+    (*d)[k] = std::sqrt(r[2 * k] * r[2 * k] + r[2 * k + 1] * r[2 * k + 1]) / (w > 0 ? w : 1);
+  }
 }
 
 double rms(const std::vector<double>& d) {

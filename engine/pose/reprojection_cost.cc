@@ -3,6 +3,7 @@
 #include "engine/pose/reprojection_cost.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/pose/so3.h"
 
@@ -33,7 +34,7 @@ ReprojectionCost::ReprojectionCost(const std::vector<PoseView>& views,
   for (int v = 0; v < static_cast<int>(views.size()); ++v) {
     const PoseView& pv = views[v];
     const Eigen::Vector3d tc(pv.cam_from_ref.t[0], pv.cam_from_ref.t[1], pv.cam_from_ref.t[2]);
-    views_.push_back({to_eigen(pv.cam_from_ref.R), tc, pv.focal_px});
+    views_.push_back({to_eigen(pv.cam_from_ref.R), tc, pv.focal_px, std::sqrt(std::max(pv.weight, 0.0))});
     if (!pv.model_points || !pv.normalized_points) continue;
     const size_t n = std::min(pv.model_points->size(), pv.normalized_points->size());
     for (size_t i = 0; i < n; ++i) {
@@ -68,7 +69,7 @@ bool ReprojectionCost::operator()(const double* p, double* residuals, double* ja
     const Eigen::Vector3d Xc = v.Rc * (R0_ * q + t) + v.tc;  // in the observing camera
     const double z = std::max(Xc[2], kMinDepthMm);
     const double u = Xc[0] / z, vv = Xc[1] / z;
-    const double s = o.sqrt_weight * v.f;
+    const double s = o.sqrt_weight * v.sqrt_w * v.f;
     residuals[2 * k] = s * (u - o.x[0]);
     residuals[2 * k + 1] = s * (vv - o.x[1]);
     if (!jacobian) continue;

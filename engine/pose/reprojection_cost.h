@@ -20,6 +20,9 @@ struct PoseView {
   const std::vector<cv::Point3d>* model_points = nullptr;
   const std::vector<cv::Point2d>* normalized_points = nullptr;
   const std::vector<char>* mask = nullptr;
+  // Relative weight of this view's observations (a camera trusted less, e.g. one tracking
+  // with textures captured far from its current view).
+  double weight = 1.0;
 };
 
 class ReprojectionCost {
@@ -39,10 +42,13 @@ class ReprojectionCost {
   int NumResiduals() const { return 2 * static_cast<int>(obs_.size()); }
   int num_observations() const { return static_cast<int>(obs_.size()); }
   std::vector<Observation>& observations() { return obs_; }
+  const std::vector<Observation>& observations() const { return obs_; }
 
   // Residuals f * (proj(X_cam) - x) per observation; jacobian column-major (2n x 6), may be null.
   bool operator()(const double* parameters, double* residuals, double* jacobian) const;
 
+  // sqrt of a view's weight: residuals are scaled by it.
+  double view_sqrt_weight(int view) const { return views_[view].sqrt_w; }
   // The pose for a parameter vector (what the solver's minimiser means).
   Pose pose_at(const Eigen::Matrix<double, 6, 1>& parameters) const;
 
@@ -51,6 +57,7 @@ class ReprojectionCost {
     Eigen::Matrix3d Rc;
     Eigen::Vector3d tc;
     double f;
+    double sqrt_w;
   };
   std::vector<ViewData> views_;
   std::vector<Observation> obs_;

@@ -2,6 +2,8 @@
 #include "engine/pose/stereo_pose.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 namespace gazeflow {
@@ -9,6 +11,8 @@ namespace gazeflow {
 Status StereoPoseOptions::Check() const {
   if (Status s = camera.Check(); !s.ok()) return s;
   if (Status s = joint_lm.Check(); !s.ok()) return s;
+  if (!(adaptive_inlier_factor >= 0) || !(adaptive_min_px > 0))
+    return Status::Error("StereoPoseOptions: adaptive_inlier_factor must be >= 0, adaptive_min_px > 0");
   if (min_inliers < PnpEstimator::kMinNumSamples)
     return Status::Error("StereoPoseOptions: min_inliers must be >= 7 (the RANSAC sample size)");
   return Status::Ok();
@@ -28,10 +32,50 @@ Pose fuse_poses(const Pose& right_from_model_r, int inliers_r, const Pose& right
   return fused;
 }
 
+namespace {
+
+// The adaptive gate of StereoPoseOptions::adaptive_inlier_factor on the joint solve.
+void refine_gated(const StereoPoseOptions& o, std::vector<PoseView>* views, Pose* right_from_model) {
+  std::vector<std::vector<double>> res(views->size());
+  std::vector<double> inlier_res;
+  for (size_t v = 0; v < views->size(); ++v) {
+    const PoseView& pv = (*views)[v];
+    const Pose cam_from_model = compose(pv.cam_from_ref, *right_from_model);
+    for (size_t i = 0; i < pv.model_points->size(); ++i) {
+      cv::Point2d x;
+      const bool in_front = project_normalized(cam_from_model, (*pv.model_points)[i], &x);
+      const double r = in_front ? pv.focal_px * cv::norm(x - (*pv.normalized_points)[i])
+                                : std::numeric_limits<double>::infinity();
+      res[v].push_back(r);
+      if ((*pv.mask)[i]) inlier_res.push_back(r);
+    }
+  }
+  if (inlier_res.size() < 12) return;
+  std::nth_element(inlier_res.begin(), inlier_res.begin() + inlier_res.size() / 2, inlier_res.end());
+  const double gate = std::max(o.adaptive_min_px, o.adaptive_inlier_factor * inlier_res[inlier_res.size() / 2]);
+  std::vector<std::vector<char>> masks(views->size());
+  int kept = 0;
+  for (size_t v = 0; v < views->size(); ++v) {
+    masks[v] = *(*views)[v].mask;
+    for (size_t i = 0; i < masks[v].size(); ++i) {
+      masks[v][i] = masks[v][i] && res[v][i] <= gate;
+      kept += masks[v][i];
+    }
+  }
+  if (kept < 12) return;
+  std::vector<PoseView> gated = *views;
+  for (size_t v = 0; v < gated.size(); ++v) gated[v].mask = &masks[v];
+  Pose p = *right_from_model;
+  if (refine_pose_lm(gated, o.joint_lm, &p)) *right_from_model = p;
+}
+
+}  // namespace
+
 StereoPoseResult estimate_stereo_pose(const StereoRig& rig, const CameraObservations& right,
                                       const CameraObservations& left,
                                       const StereoPoseOptions& options, std::mt19937& rng,
-                                      const Pose* predicted_right_from_model) {
+                                      const Pose* predicted_right_from_model,
+                                      const double* camera_weights) {
   StereoPoseResult result;
   Pose predicted_left;
   if (predicted_right_from_model) predicted_left = to_left_camera(*predicted_right_from_model, rig);
@@ -54,15 +98,17 @@ StereoPoseResult estimate_stereo_pose(const StereoRig& rig, const CameraObservat
   std::vector<PoseView> views;
   if (result.used_right) {
     views.push_back({Pose{}, right.focal_px, &right.model_points, &right.normalized_points,
-                     &result.right.inlier_mask});
+                     &result.right.inlier_mask, camera_weights ? camera_weights[0] : 1.0});
   }
   if (result.used_left) {
     views.push_back({left_from_right(rig), left.focal_px, &left.model_points,
-                     &left.normalized_points, &result.left.inlier_mask});
+                     &left.normalized_points, &result.left.inlier_mask,
+                     camera_weights ? camera_weights[1] : 1.0});
   }
   if (options.fusion == StereoFusion::kJointLm) {
     Pose joint = result.right_from_model;
     if (refine_pose_lm(views, options.joint_lm, &joint)) result.right_from_model = joint;
+    if (options.adaptive_inlier_factor > 0) refine_gated(options, &views, &result.right_from_model);
   }
 
   // Quality of the fused pose over the inliers of the cameras used.

@@ -37,6 +37,13 @@ struct StereoPoseOptions {
     o.huber_px = 1.0;
     return o;
   }();
+  // kJointLm: after the joint solve, observations beyond this many times the median inlier
+  // residual (but never below adaptive_min_px) leave the solve, which is repeated once. The
+  // fixed 3 px RANSAC threshold lets a mouth or an eye that moves 1-2 mm against the skull
+  // stay an inlier at frontal views, where the rigid features agree within ~0.3 px; at wide
+  // views or in blur, where every residual is larger, the gate widens with them. 0 = off.
+  double adaptive_inlier_factor = 0;
+  double adaptive_min_px = 1.0;
 
   Status Check() const;
 };
@@ -58,9 +65,13 @@ Pose fuse_poses(const Pose& right_from_model_r, int inliers_r, const Pose& right
                 int inliers_l);
 
 // A camera with no observations is simply not used (one-camera tracking, §5.3).
+// camera_weights (optional, {right, left}): relative trust of each camera in the joint LM
+// (kJointLm), e.g. to estimate the pose mainly from the camera that tracks with well-matched
+// textures while the head turns (§5.3).
 StereoPoseResult estimate_stereo_pose(const StereoRig& rig, const CameraObservations& right,
                                       const CameraObservations& left,
                                       const StereoPoseOptions& options, std::mt19937& rng,
-                                      const Pose* predicted_right_from_model = nullptr);
+                                      const Pose* predicted_right_from_model = nullptr,
+                                      const double* camera_weights = nullptr);
 
 }  // namespace gazeflow

@@ -12,7 +12,7 @@ Status FeatureHealthOptions::Check() const {
   auto fail = [](const char* what) { return Status::Error(std::string("feature health: ") + what); };
   if (!(window_frames >= 1)) return fail("window_frames must be >= 1");
   if (min_frames < 1) return fail("min_frames must be >= 1");
-  if (!(max_relative_residual > 1)) return fail("max_relative_residual must be > 1");
+  if (!(max_relative_residual > 0)) return fail("max_relative_residual must be > 0");
   if (!(outlier_px > 0)) return fail("outlier_px must be > 0");
   if (!(max_outlier_rate > 0 && max_outlier_rate <= 1)) return fail("max_outlier_rate must be in (0, 1]");
   if (!(deformable_factor > 0 && deformable_factor <= 1)) return fail("deformable_factor must be in (0, 1]");
@@ -37,17 +37,22 @@ void FeatureHealth::update(const FaceModel& model, const TrackedFeatures& tracke
   if (!options_.enabled) return;
   // Residual of every tracked observation at the pose; a feature's is its worse camera.
   const double yaw = ypr_from_rotation(pose.R).yaw_deg;
-  std::vector<std::pair<int, double>> residuals;
+  struct Residual {
+    int id, camera;
+    cv::Vec2d r;
+    bool operator<(const Residual& o) const { return id < o.id || (id == o.id && camera < o.camera); }
+  };
+  std::vector<Residual> residuals;
   std::vector<double> all;
   for (int c = 0; c < 2; ++c) {
     for (size_t i = 0; i < tracked.feature_ids[c].size(); ++i) {
       const Feature* f = model.find_feature(tracked.feature_ids[c][i]);
       cv::Point2d px;
       if (!f || !project(rig_, static_cast<Camera>(c), pose.apply(f->position), &px)) continue;
-      const double r = cv::norm(px - tracked.pixels[c][i]);
-      all.push_back(r);
+      const cv::Point2d d = tracked.pixels[c][i] - px;
+      all.push_back(std::hypot(d.x, d.y));
       if (std::abs(yaw - f->azimuth_deg) <= options_.max_view_offset_deg)
-        residuals.emplace_back(f->id, r);
+        residuals.push_back({f->id, c, {d.x, d.y}});
     }
   }
   if (all.empty()) return;
@@ -56,25 +61,38 @@ void FeatureHealth::update(const FaceModel& model, const TrackedFeatures& tracke
   std::sort(residuals.begin(), residuals.end());
   const double a = 1.0 / options_.window_frames;
   for (size_t k = 0; k < residuals.size();) {
-    const int id = residuals[k].first;
-    double worst = 0;
-    for (; k < residuals.size() && residuals[k].first == id; ++k) worst = std::max(worst, residuals[k].second);
+    const int id = residuals[k].id;
     History* h = history(id);
-    const double rel = std::min(worst / median, 10.0), out = worst > options_.outlier_px ? 1.0 : 0.0;
-    h->relative = h->frames == 0 ? rel : (1 - a) * h->relative + a * rel;
+    double worst = 0;
+    bool seen[2] = {false, false};
+    for (; k < residuals.size() && residuals[k].id == id; ++k) {
+      const Residual& q = residuals[k];
+      const cv::Vec2d rel = q.r / median;
+      // Capped so that one gross mistrack does not dominate the history.
+      const double n = cv::norm(rel);
+      const cv::Vec2d capped = n > 10 ? rel * (10 / n) : rel;
+      cv::Vec2d& o = h->offset[q.camera];
+      o = h->frames == 0 ? capped : (1 - a) * o + a * capped;
+      seen[q.camera] = true;
+      worst = std::max(worst, cv::norm(q.r));
+    }
+    h->relative = 0;
+    for (int c = 0; c < 2; ++c) h->relative = std::max(h->relative, cv::norm(h->offset[c]));
+    const double out =
+        worst > std::max(options_.outlier_px, options_.max_relative_residual * median) ? 1.0 : 0.0;
     h->outlier_rate = h->frames == 0 ? out : (1 - a) * h->outlier_rate + a * out;
     ++h->frames;
     if (h->demoted) ++h->demoted_frames;
     if (h->frames < options_.min_frames) continue;
     const Feature* f = model.find_feature(id);
     const double k_region = f && f->region == FeatureRegion::kDeformable ? options_.deformable_factor : 1.0;
-    const double max_rel = 1 + (options_.max_relative_residual - 1) * k_region;
+    const double max_rel = options_.max_relative_residual * k_region;
     const double max_out = options_.max_outlier_rate * k_region;
     if (!h->demoted) {
       h->demoted = h->relative > max_rel || h->outlier_rate > max_out;
     } else {
       const double f_re = options_.reinstate_fraction;
-      if (h->relative < 1 + (max_rel - 1) * f_re && h->outlier_rate < max_out * f_re) {
+      if (h->relative < max_rel * f_re && h->outlier_rate < max_out * f_re) {
         h->demoted = false;
         h->demoted_frames = 0;
       }

@@ -21,23 +21,28 @@ struct FeatureHealthOptions {
   double window_frames = 15;
   // No verdict before this many tracked frames.
   int min_frames = 10;
-  // Demoted when the smoothed residual exceeds this multiple of the frame's median residual
-  // (relative, so that the wider tracking error at large head turns demotes nobody) ...
-  double max_relative_residual = 3.0;
-  // ... or the feature is a pose outlier (beyond outlier_px) in more than this fraction of
-  // its frames.
+  // Demoted when the smoothed residual *vector* (per camera: an offset that persists in one
+  // direction, which is what a feature moving against the skull produces, while tracking
+  // noise averages out) exceeds this multiple of the frame's median residual (relative, so
+  // that the wider tracking error at large turns and in motion blur demotes nobody) ...
+  double max_relative_residual = 5.0;
+  // ... or the feature is an outlier (beyond outlier_px, and beyond max_relative_residual
+  // times the frame's median: motion blur moves every feature) in more than this fraction
+  // of its frames.
   double outlier_px = 3.0;
-  double max_outlier_rate = 0.5;
+  double max_outlier_rate = 0.7;
   // Features of deformable regions (eyes, brows, mouth, chin: FeatureRegion) are held to
-  // limits this much tighter.
-  double deformable_factor = 0.6;
+  // limits this much tighter. Measured on the simulator: with rigid-region limits as tight
+  // as these, demotions cost accuracy on rigid heads (fast turns, sweeps) more than they win
+  // on talking ones; the region prior makes the difference.
+  double deformable_factor = 0.4;
   // A demoted feature is reinstated once both measures are below this fraction of its limits.
   double reinstate_fraction = 0.5;
   // Only frames where the head yaw is within this (deg) of the feature's azimuth count: near
   // its occlusion limits every feature is seen at a grazing angle and tracked worse.
   double max_view_offset_deg = 40;
   // Demoted for this many consecutive frames in which it was tracked: dropped from the model.
-  int drop_after_frames = 300;
+  int drop_after_frames = 900;
 
   Status Check() const;
 };
@@ -59,7 +64,8 @@ class FeatureHealth {
  private:
   struct History {
     int frames = 0;            // frames it was tracked in
-    double relative = 0;       // smoothed residual / frame median
+    cv::Vec2d offset[2];       // smoothed residual vector / frame median, per camera
+    double relative = 0;       // the larger |offset|
     double outlier_rate = 0;   // smoothed share of outlier frames
     bool demoted = false;
     int demoted_frames = 0;

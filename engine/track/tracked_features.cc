@@ -13,12 +13,16 @@ TrackedFeatures collect_tracked_features(const StereoRig& rig, const FaceModel& 
   TrackedFeatures out;
   const int n_ids = model.features.empty() ? 0 : model.features.back().id + 1;
   std::vector<const NccResult*> best(2 * n_ids, nullptr);
+  std::vector<int> best_texture(2 * n_ids, -1);
   for (size_t i = 0; i < slots.size() && i < results.size(); ++i) {
     const NccResult& r = results[i];
     const int id = slots[i].feature_id;
     if (!r.valid || id < 0 || id >= n_ids) continue;
-    const NccResult*& b = best[2 * id + static_cast<int>(slots[i].camera)];
-    if (!b || r.score > b->score) b = &r;
+    const int key = 2 * id + static_cast<int>(slots[i].camera);
+    if (!best[key] || r.score > best[key]->score) {
+      best[key] = &r;
+      best_texture[key] = slots[i].texture_index;
+    }
   }
   std::vector<char> tracked(n_ids, 0);
   for (const Feature& f : model.features) {
@@ -32,6 +36,7 @@ TrackedFeatures collect_tracked_features(const StereoRig& rig, const FaceModel& 
       out.feature_ids[c].push_back(f.id);
       out.pixels[c].emplace_back(b->subpixel.x, b->subpixel.y);
       out.scores[c].push_back(b->score);
+      out.textures[c].push_back(best_texture[2 * f.id + c]);
       tracked[f.id] = 1;
     }
   }
@@ -57,6 +62,7 @@ TrackedFeatures select_tracked_features(const TrackedFeatures& t,
       out.feature_ids[c].push_back(t.feature_ids[c][i]);
       out.pixels[c].push_back(t.pixels[c][i]);
       out.scores[c].push_back(t.scores[c][i]);
+      out.textures[c].push_back(t.textures[c][i]);
       kept.push_back(t.feature_ids[c][i]);
     }
   }

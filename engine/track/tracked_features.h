@@ -28,6 +28,7 @@ struct TrackedFeatures {
   std::vector<int> feature_ids[2];   // the feature of each observation
   std::vector<cv::Point2d> pixels[2];  // the tracked (distorted) pixel of each observation
   std::vector<float> scores[2];      // the combined correlation r of each observation
+  std::vector<int> textures[2];      // the cluster index of the texture that won (eq. 5.7)
   int n_features = 0;                // features accepted in at least one camera
 };
 

@@ -156,6 +156,62 @@ TEST(StereoPose, JointLmBeatsInlierWeightedFusion) {
   EXPECT_LT(rot_j, 1.02 * rot_w);
 }
 
+// A talking mouth: a few points move 2 px (inside the 3 px RANSAC threshold) against the
+// rest, which agree within 0.2 px. The adaptive gate keeps them out of the final solve.
+TEST(StereoPose, AdaptiveGateLeavesOutPointsThatMoveAgainstTheRest) {
+  const StereoRig rig = testing::converged_rig();
+  std::mt19937 data_rng(36);
+  const Pose truth = head_pose(5, -8, 2);
+  auto view = [&](const Pose& p, const CameraIntrinsics& K) {
+    testing::SyntheticView v = testing::make_view(face_points(), p, K, 0.2, 0, data_rng);
+    for (int i : {1, 2, 3, 4, 7, 8}) v.pixels[i].y += 2.0;  // the lower face moves down
+    v.obs.normalized_points = normalize_points(v.pixels, K);
+    return v;
+  };
+  const testing::SyntheticView r = view(truth, rig.right), l = view(to_left_camera(truth, rig), rig.left);
+  StereoPoseOptions plain;
+  plain.fusion = StereoFusion::kJointLm;
+  StereoPoseOptions gated = plain;
+  gated.adaptive_inlier_factor = 3;
+  std::mt19937 a(7), b(7);
+  const auto p = estimate_stereo_pose(rig, r.obs, l.obs, plain, a);
+  const auto g = estimate_stereo_pose(rig, r.obs, l.obs, gated, b);
+  ASSERT_TRUE(p.success && g.success);
+  const double err_plain = rotation_angle_deg(p.right_from_model.R, truth.R);
+  const double err_gated = rotation_angle_deg(g.right_from_model.R, truth.R);
+  std::printf("rotation error: 3 px threshold only %.3f deg, adaptive gate %.3f deg\n", err_plain,
+              err_gated);
+  EXPECT_LT(err_gated, 0.5 * err_plain);
+  EXPECT_FALSE(StereoPoseOptions{[] {
+                 StereoPoseOptions o;
+                 o.adaptive_inlier_factor = -1;
+                 return o;
+               }()}
+                   .Check()
+                   .ok());
+}
+
+// Camera weights (§5.3, pose mainly from the tracking camera): a camera whose points are
+// biased counts less when its weight is low.
+TEST(StereoPose, CameraWeightsFavourTheTrustedCamera) {
+  const StereoRig rig = testing::converged_rig();
+  std::mt19937 data_rng(37);
+  const Pose truth = head_pose(25, 0, 0);
+  const testing::SyntheticView r = testing::make_view(face_points(), truth, rig.right, 0.2, 0, data_rng);
+  // The left camera's textures matched as if the head were turned 1 deg further.
+  const testing::SyntheticView l = testing::make_view(
+      face_points(), to_left_camera(head_pose(26, 0, 0), rig), rig.left, 0.2, 0, data_rng);
+  StereoPoseOptions o;
+  o.fusion = StereoFusion::kJointLm;
+  const double equal[2] = {1, 1}, trust_right[2] = {1, 0.05};
+  std::mt19937 a(8), b(8);
+  const auto e = estimate_stereo_pose(rig, r.obs, l.obs, o, a, nullptr, equal);
+  const auto t = estimate_stereo_pose(rig, r.obs, l.obs, o, b, nullptr, trust_right);
+  ASSERT_TRUE(e.success && t.success);
+  EXPECT_LT(rotation_angle_deg(t.right_from_model.R, truth.R),
+            0.5 * rotation_angle_deg(e.right_from_model.R, truth.R));
+}
+
 TEST(StereoPose, OptionsCheck) {
   EXPECT_TRUE(StereoPoseOptions{}.Check().ok());
   StereoPoseOptions o;
