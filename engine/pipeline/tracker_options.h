@@ -50,12 +50,12 @@ struct TrackerOptions {
 
   // The joint stereo LM over both cameras' inliers: measured better than the thesis'
   // inlier-weighted fusion on simulator sessions (pitch especially, docs/pose.md).
-  // The adaptive inlier gate (3x the median residual, at least 1 px) keeps a talking mouth or
-  // a moving eye out of the final solve at frontal views (docs/pipeline.md).
+  // The adaptive inlier gate (adaptive_inlier_factor) stays off: at 3x the median residual it
+  // helped driving and talking but doubled the yaw error at night, where image noise spreads
+  // the residuals unevenly over the face (docs/pipeline.md); FeatureHealth handles the mouth.
   StereoPoseOptions pose = [] {
     StereoPoseOptions o;
     o.fusion = StereoFusion::kJointLm;
-    o.adaptive_inlier_factor = 3;
     return o;
   }();
   // §5.3: while the head turns the pose comes mainly from the camera that tracks with

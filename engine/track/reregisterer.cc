@@ -14,6 +14,8 @@ Status ReregisterOptions::Check() const {
   if (!(mixed_view_tolerance > 0 && mixed_view_tolerance < 1))
     return Status::Error("re-registering: mixed_view_tolerance must be in (0, 1)");
   if (!(view_change_deg > 0)) return Status::Error("re-registering: view_change_deg must be > 0");
+  if (!(across_baseline_fraction >= 0 && across_baseline_fraction <= 1))
+    return Status::Error("re-registering: across_baseline_fraction must be in [0, 1]");
   if (max_cluster < 2) return Status::Error("re-registering: max_cluster must be >= 2");
   return Status::Ok();
 }
@@ -67,19 +69,31 @@ void Reregisterer::update(const StereoFrame& frame, const Pose& pose, const Pose
     if (mixed_view) *mixed_view = moment;
     // At a mixed-view moment every view not covered within theta_c / 2 is captured (each
     // texture then serves +- theta_c / 2, eq. 5.11); otherwise only views more than theta_c
-    // from every texture (pitch), which no camera anticipates.
+    // from every texture, or more than across_baseline_fraction * theta_c across the
+    // baseline (pitch), which no camera anticipates.
     gap_deg = moment ? theta_c_deg_ / 2 : theta_c_deg_;
   }
   const double cos_gap = std::cos(gap_deg * M_PI / 180);
+  // The baseline in the model frame: offsets along it are what the other camera anticipates.
+  const bool across = options_.policy == ReregisterPolicy::kMixedView &&
+                      options_.across_baseline_fraction > 0;
+  const double sin_across = std::sin(options_.across_baseline_fraction * theta_c_deg_ * M_PI / 180);
+  const cv::Vec3d baseline = camera_centre(rig_, Camera::kLeft) - camera_centre(rig_, Camera::kRight);
+  const cv::Vec3d b_model = pose.R.t() * (baseline / cv::norm(baseline));
   const YawPitchRoll ypr = ypr_from_rotation(pose.R);
   for (Feature& f : model->features) {
     if (static_cast<int>(f.cluster.size()) >= options_.max_cluster) continue;
     if (!f.visible(ypr)) continue;
     for (Camera c : {Camera::kRight, Camera::kLeft}) {
       const cv::Vec3d v = view_direction(rig_, f.position, c, pose);
+      cv::Vec3d w = v.cross(b_model);  // across the baseline, seen from the feature
+      const double nw = cv::norm(w);
+      if (nw > 1e-9) w /= nw;
       bool covered = false;
-      for (const Texture& t : f.cluster)
-        covered |= v.dot(view_direction(rig_, f.position, t.camera, t.right_from_model)) > cos_gap;
+      for (const Texture& t : f.cluster) {
+        const cv::Vec3d u = view_direction(rig_, f.position, t.camera, t.right_from_model);
+        covered |= u.dot(v) > cos_gap && (!across || nw <= 1e-9 || std::abs(u.dot(w)) <= sin_across);
+      }
       if (covered) continue;
       cv::Point2d px;
       if (!project(rig_, c, pose.apply(f.position), &px)) continue;

@@ -7,9 +7,10 @@
 //   turns, one camera comes to see each feature as the other camera saw it when a texture
 //   was captured. At that moment — the minimum over time of the summed view mismatch,
 //   eq. 5.9-5.10 — that camera's tracking is as good as it gets, so the pose is, and both
-//   cameras capture the views they have no texture for yet. Views no camera ever
-//   anticipates (pitch: the cameras are side by side) get a texture once they are more
-//   than theta_c from every texture of the cluster.
+//   cameras capture the views they have no texture for yet. Offsets no camera ever
+//   anticipates (across the baseline, i.e. pitch: the cameras are side by side) get a
+//   texture once they exceed theta_c / 2, and any view more than theta_c from every
+//   texture gets one anyway.
 // - kViewChange: a camera captures a texture whenever its view is more than
 //   view_change_deg from every texture of the cluster (a fixed 10 deg step).
 // Either way a texture is cut at the feature's model projection (not its tracked position,
@@ -32,6 +33,11 @@ struct ReregisterOptions {
   // kMixedView: a mixed-view moment needs the summed mismatch (mean per feature, deg) below
   // this fraction of theta_c.
   double mixed_view_tolerance = 0.25;
+  // kMixedView: the other camera anticipates only offsets along the baseline (the cameras
+  // sit side by side); a view offset across it (pitch) beyond this fraction of theta_c gets
+  // a texture at once, so that every texture serves +- theta_c / 2 that way too. 0 = off
+  // (across-baseline views then wait for a full theta_c).
+  double across_baseline_fraction = 0.5;
   // kViewChange: the fixed step (deg).
   double view_change_deg = 10;
   // Only after a pose at least this confident.

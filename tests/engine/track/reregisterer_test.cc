@@ -116,7 +116,7 @@ TEST(Reregisterer, MixedViewCapturesWhereTheLeftCameraSeesTheRightCreationView) 
   EXPECT_TRUE(grown.empty());
 }
 
-TEST(Reregisterer, MixedViewFallsBackToAThetaCStepUnderPitch) {
+TEST(Reregisterer, MixedViewCapturesPitchBeyondHalfThetaC) {
   const StereoRig rig = testing::converged_test_rig(false);
   FaceModel m = testing::small_face_model();
   Reregisterer rr(rig, {}, 61);
@@ -125,8 +125,27 @@ TEST(Reregisterer, MixedViewFallsBackToAThetaCStepUnderPitch) {
   const StereoFrame frame = gradient_frame(rig, 3);
   std::vector<int> grown;
   bool moment = true;
-  // Pitch: no camera anticipates the other; below theta_c from every texture nothing is
-  // captured, beyond it the right camera's view is.
+  // Pitch moves the views across the baseline, which no camera anticipates: a texture serves
+  // +- theta_c / 2 that way, so nothing is captured inside it and the right view beyond it.
+  rr.update(frame, at(m, 0, tc / 2 - 1.5), at(m, 0, tc / 2 - 1), 0.9, &m, &grown, &moment);
+  EXPECT_FALSE(moment);
+  EXPECT_TRUE(grown.empty());
+  rr.update(frame, at(m, 0, tc / 2 + 2), at(m, 0, tc / 2 + 3), 0.9, &m, &grown, &moment);
+  EXPECT_FALSE(moment);
+  EXPECT_EQ(grown.size(), 5u);
+}
+
+TEST(Reregisterer, WithoutTheAcrossBaselineRulePitchWaitsForAThetaCStep) {
+  const StereoRig rig = testing::converged_test_rig(false);
+  FaceModel m = testing::small_face_model();
+  ReregisterOptions o;
+  o.across_baseline_fraction = 0;
+  Reregisterer rr(rig, o, 61);
+  rr.reset(m);
+  const double tc = rr.theta_c_deg();
+  const StereoFrame frame = gradient_frame(rig, 3);
+  std::vector<int> grown;
+  bool moment = true;
   rr.update(frame, at(m, 0, tc - 2), at(m, 0, tc - 1), 0.9, &m, &grown, &moment);
   EXPECT_FALSE(moment);
   EXPECT_TRUE(grown.empty());
@@ -140,6 +159,9 @@ TEST(Reregisterer, OptionsCheck) {
   ReregisterOptions o;
   o.mixed_view_tolerance = 1.5;
   EXPECT_NE(o.Check().message().find("mixed_view_tolerance"), std::string::npos);
+  o = {};
+  o.across_baseline_fraction = 1.5;
+  EXPECT_NE(o.Check().message().find("across_baseline_fraction"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,35 @@
+// Full-range floors (issue 7): the whole ±90 deg yaw sweep and the ±45 deg pitch schedule are
+// tracked with the one model they started with, the wide bins stay near what they measured
+// (about 1.5x, the measured value beside each floor) and the pose comes back to frontal
+// without drift. Mixed-view re-registering, extension and BA all run as in `gazeflow run`.
+#include "tests/e2e/e2e_session.h"
+
+namespace gazeflow::e2e {
+namespace {
+
+TEST(FullRange, YawSweepToNinetyAndBackWithOneModel) {
+  const E2eRun r = run_scenario("yaw_sweep", 12, 360);
+  EXPECT_EQ(r.stats.init_frame, 0);
+  EXPECT_EQ(r.stats.models_built, 1);
+  EXPECT_EQ(r.stats.losses, 0);
+  EXPECT_GE(r.stats.extensions, 1);
+  EXPECT_GE(r.stats.ba.runs, 1);
+  EXPECT_GE(r.report.success_rate, 0.99);
+  EXPECT_LT(bin_error(r.report.yaw, "[30,45)"), 0.78);  // measured 0.52
+  EXPECT_LT(bin_error(r.report.yaw, "[45,90]"), 1.65);  // 1.09
+  ASSERT_GT(r.report.frontal_return.frames, 0);
+  EXPECT_GT(r.report.frontal_return.excursion_deg, 80);
+  EXPECT_LT(r.report.frontal_return.mean_err_deg, 0.56);  // 0.37 (14 frames)
+}
+
+TEST(FullRange, PitchToFortyFiveWithOneModel) {
+  const E2eRun r = run_scenario("pitch_wide", 15, 450);
+  EXPECT_EQ(r.stats.init_frame, 0);
+  EXPECT_EQ(r.stats.models_built, 1);
+  EXPECT_GE(r.report.success_rate, 0.99);
+  EXPECT_LT(bin_error(r.report.pitch, "[15,30)"), 0.89);  // 0.59
+  EXPECT_LT(bin_error(r.report.pitch, "[30,45)"), 0.66);  // 0.44
+}
+
+}  // namespace
+}  // namespace gazeflow::e2e
