@@ -20,9 +20,9 @@ struct StereoMatchOptions {
   // Eq. 4.8-4.9 pick the argmax of the summed sizes. At depth edges and on slanted
   // surfaces the largest patch covers another surface and the sum locks onto it;
   // kConsistent also needs the sizes to peak together, else lets the smaller sizes decide
-  // (multisize_rule.h; docs/model.md has the measurements). The default stays kSummed
-  // while model creation's end-to-end floors are measured with it: kConsistent changes
-  // the model (tests/e2e yaw_sweep error up, pitch_roll down).
+  // (multisize_rule.h; docs/model.md has the measurements). The thesis' rule stays the
+  // default here; the pipeline picks kConsistent for model creation and extension
+  // (TrackerOptions::stereo_rule, measured in docs/pipeline.md).
   MultisizeRule rule = MultisizeRule::kSummed;
   float agree_px = 1.0f;        // kConsistent: every size's peak this close to the match
   float fallback_score = 0.7f;  // kConsistent: h_tc when the larger sizes were dropped

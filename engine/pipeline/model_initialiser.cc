@@ -56,6 +56,7 @@ Status initialise_model(const StereoRig& rig, const TrackerOptions& o, FaceDetec
   StereoMatchOptions mo;
   mo.sizes = o.stereo_sizes;
   mo.min_size_score = o.stereo_threshold;
+  mo.rule = o.stereo_rule;
   std::vector<StereoMatch> matches;
   if (Status s = match_stereo(kernel, frame.right, frame.left, corners, forward, backward, mo,
                               &matches);

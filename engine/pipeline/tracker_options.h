@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/status.h"
+#include "engine/match/multisize_rule.h"
 #include "engine/model/model_builder.h"
 #include "engine/model/model_extender.h"
 #include "engine/pipeline/ba_scheduler.h"
@@ -28,6 +29,10 @@ struct TrackerOptions {
   int min_corners_per_cell = 2;        // on average, else the frame is rejected
   std::vector<int> stereo_sizes{25, 61, 91};  // §4.1.2 stereo matching sizes
   float stereo_threshold = 0.5f;       // h_tc for stereo matching (eq. 4.9)
+  // The multisize decision of model creation (multisize_rule.h, docs/model.md): the sizes'
+  // peaks must agree, else the smaller sizes decide. Measured against kSummed with the full
+  // pipeline (docs/pipeline.md): mean error lower on yaw_sweep, pitch_roll, driving and fast.
+  MultisizeRule stereo_rule = MultisizeRule::kConsistent;
   ModelBuilderOptions model;
   // Frontality of a new model (§4.1: the driver looks at the rig): the model centre must
   // project within this fraction of the face width from the detected face's centre.

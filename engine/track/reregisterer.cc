@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/geometry/projection.h"
+#include "engine/geometry/rotation.h"
 #include "engine/match/patch.h"
 #include "engine/track/view_direction.h"
 
@@ -16,6 +17,8 @@ Status ReregisterOptions::Check() const {
   if (!(view_change_deg > 0)) return Status::Error("re-registering: view_change_deg must be > 0");
   if (!(across_baseline_fraction >= 0 && across_baseline_fraction <= 1))
     return Status::Error("re-registering: across_baseline_fraction must be in [0, 1]");
+  if (!(max_capture_speed_deg >= 0))
+    return Status::Error("re-registering: max_capture_speed_deg must be >= 0");
   if (max_cluster < 2) return Status::Error("re-registering: max_cluster must be >= 2");
   return Status::Ok();
 }
@@ -55,6 +58,9 @@ void Reregisterer::update(const StereoFrame& frame, const Pose& pose, const Pose
   grown->clear();
   if (mixed_view) *mixed_view = false;
   if (confidence < options_.min_confidence) return;
+  if (options_.max_capture_speed_deg > 0 &&
+      rotation_angle_deg(pose.R, next.R) > options_.max_capture_speed_deg)
+    return;
   // The gap a camera's view may have to every texture of the cluster before it captures one.
   double gap_deg = options_.view_change_deg;
   if (options_.policy == ReregisterPolicy::kMixedView) {

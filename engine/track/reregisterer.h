@@ -40,8 +40,13 @@ struct ReregisterOptions {
   double across_baseline_fraction = 0.5;
   // kViewChange: the fixed step (deg).
   double view_change_deg = 10;
-  // Only after a pose at least this confident.
+  // Only after a pose at least this confident ...
   double min_confidence = 0.5;
+  // ... and while the head turns slower than this (deg per frame, from the pose to the
+  // predicted next one): a texture cut in a fast turn holds motion blur and the pose error of
+  // the turn, and every later frame that matches it inherits both. 0 = no limit (default:
+  // at 3 deg it helped `fast` but left the mean over the other sessions level, pipeline.md).
+  double max_capture_speed_deg = 0;
   int max_cluster = 8;  // textures per feature at most
 
   Status Check() const;

@@ -15,11 +15,11 @@ TEST(FullRange, YawSweepToNinetyAndBackWithOneModel) {
   EXPECT_GE(r.stats.extensions, 1);
   EXPECT_GE(r.stats.ba.runs, 1);
   EXPECT_GE(r.report.success_rate, 0.99);
-  EXPECT_LT(bin_error(r.report.yaw, "[30,45)"), 0.78);  // measured 0.52
-  EXPECT_LT(bin_error(r.report.yaw, "[45,90]"), 1.65);  // 1.09
+  EXPECT_LT(bin_error(r.report.yaw, "[30,45)"), 0.36);  // measured 0.24
+  EXPECT_LT(bin_error(r.report.yaw, "[45,90]"), 1.44);  // 0.96
   ASSERT_GT(r.report.frontal_return.frames, 0);
   EXPECT_GT(r.report.frontal_return.excursion_deg, 80);
-  EXPECT_LT(r.report.frontal_return.mean_err_deg, 0.56);  // 0.37 (14 frames)
+  EXPECT_LT(r.report.frontal_return.mean_err_deg, 0.27);  // 0.18 (14 frames)
 }
 
 TEST(FullRange, PitchToFortyFiveWithOneModel) {
@@ -27,8 +27,8 @@ TEST(FullRange, PitchToFortyFiveWithOneModel) {
   EXPECT_EQ(r.stats.init_frame, 0);
   EXPECT_EQ(r.stats.models_built, 1);
   EXPECT_GE(r.report.success_rate, 0.99);
-  EXPECT_LT(bin_error(r.report.pitch, "[15,30)"), 0.89);  // 0.59
-  EXPECT_LT(bin_error(r.report.pitch, "[30,45)"), 0.66);  // 0.44
+  EXPECT_LT(bin_error(r.report.pitch, "[15,30)"), 0.56);  // 0.37
+  EXPECT_LT(bin_error(r.report.pitch, "[30,45)"), 0.65);  // 0.43
 }
 
 }  // namespace

@@ -154,6 +154,23 @@ TEST(Reregisterer, WithoutTheAcrossBaselineRulePitchWaitsForAThetaCStep) {
   EXPECT_EQ(grown.size(), 5u);
 }
 
+TEST(Reregisterer, NothingIsCapturedInATurnFasterThanTheCaptureSpeed) {
+  const StereoRig rig = testing::converged_test_rig(false);
+  FaceModel m = testing::small_face_model();
+  ReregisterOptions o = step_policy();
+  o.max_capture_speed_deg = 3;
+  Reregisterer rr(rig, o, 61);
+  rr.reset(m);
+  const StereoFrame frame = gradient_frame(rig, 30);
+  std::vector<int> grown;
+  // 25 deg, turning 5 deg per frame: motion blur; nothing is cut.
+  rr.update(frame, at(m, 25), at(m, 30), 0.9, &m, &grown);
+  EXPECT_TRUE(grown.empty());
+  // The same view, turning 2 deg per frame: captured.
+  rr.update(frame, at(m, 25), at(m, 27), 0.9, &m, &grown);
+  EXPECT_EQ(grown, (std::vector<int>{1, 2, 3, 4}));
+}
+
 TEST(Reregisterer, OptionsCheck) {
   EXPECT_TRUE(ReregisterOptions{}.Check().ok());
   ReregisterOptions o;
@@ -162,6 +179,9 @@ TEST(Reregisterer, OptionsCheck) {
   o = {};
   o.across_baseline_fraction = 1.5;
   EXPECT_NE(o.Check().message().find("across_baseline_fraction"), std::string::npos);
+  o = {};
+  o.max_capture_speed_deg = -1;
+  EXPECT_NE(o.Check().message().find("max_capture_speed_deg"), std::string::npos);
 }
 
 }  // namespace
