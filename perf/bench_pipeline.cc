@@ -318,7 +318,11 @@ int main(int argc, char** argv) {
   json::JsonWriter w;
   w.begin_object();
   w.key("session").begin_object();
-  w.key("scenario").value("driving").key("width").value(1392).key("height").value(1040);
+  const char* given = std::getenv("GAZEFLOW_BENCH_SESSION");
+  if (given && *given)
+    w.key("path").value(g_session);
+  else
+    w.key("scenario").value("driving").key("width").value(1392).key("height").value(1040);
   w.key("frames").value(g_frames).end_object();
   w.key("hardware_threads").value(static_cast<int>(std::thread::hardware_concurrency()));
   write_measure(w, "decode_only", "decode");
