@@ -50,7 +50,7 @@ void refine_gated(const StereoPoseOptions& o, std::vector<PoseView>* views, Pose
       if ((*pv.mask)[i]) inlier_res.push_back(r);
     }
   }
-  if (inlier_res.size() < 12) return;
+  if (static_cast<int>(inlier_res.size()) < o.min_inliers) return;
   std::nth_element(inlier_res.begin(), inlier_res.begin() + inlier_res.size() / 2, inlier_res.end());
   const double gate = std::max(o.adaptive_min_px, o.adaptive_inlier_factor * inlier_res[inlier_res.size() / 2]);
   std::vector<std::vector<char>> masks(views->size());
@@ -62,7 +62,7 @@ void refine_gated(const StereoPoseOptions& o, std::vector<PoseView>* views, Pose
       kept += masks[v][i];
     }
   }
-  if (kept < 12) return;
+  if (kept < o.min_inliers) return;
   std::vector<PoseView> gated = *views;
   for (size_t v = 0; v < gated.size(); ++v) gated[v].mask = &masks[v];
   Pose p = *right_from_model;

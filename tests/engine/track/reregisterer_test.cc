@@ -116,42 +116,37 @@ TEST(Reregisterer, MixedViewCapturesWhereTheLeftCameraSeesTheRightCreationView) 
   EXPECT_TRUE(grown.empty());
 }
 
-TEST(Reregisterer, MixedViewCapturesPitchBeyondHalfThetaC) {
+// Pitch moves the views across the baseline, which no camera anticipates: nothing is
+// captured at `below` (deg of pitch), the right view of every visible feature at `above`.
+// Each is a fraction of theta_c plus an offset.
+void expect_pitch_capture(const ReregisterOptions& o, double below_tc, double below_deg,
+                          double above_tc, double above_deg) {
   const StereoRig rig = testing::converged_test_rig(false);
   FaceModel m = testing::small_face_model();
-  Reregisterer rr(rig, {}, 61);
-  rr.reset(m);
-  const double tc = rr.theta_c_deg();
-  const StereoFrame frame = gradient_frame(rig, 3);
-  std::vector<int> grown;
-  bool moment = true;
-  // Pitch moves the views across the baseline, which no camera anticipates: a texture serves
-  // +- theta_c / 2 that way, so nothing is captured inside it and the right view beyond it.
-  rr.update(frame, at(m, 0, tc / 2 - 1.5), at(m, 0, tc / 2 - 1), 0.9, &m, &grown, &moment);
-  EXPECT_FALSE(moment);
-  EXPECT_TRUE(grown.empty());
-  rr.update(frame, at(m, 0, tc / 2 + 2), at(m, 0, tc / 2 + 3), 0.9, &m, &grown, &moment);
-  EXPECT_FALSE(moment);
-  EXPECT_EQ(grown.size(), 5u);
-}
-
-TEST(Reregisterer, WithoutTheAcrossBaselineRulePitchWaitsForAThetaCStep) {
-  const StereoRig rig = testing::converged_test_rig(false);
-  FaceModel m = testing::small_face_model();
-  ReregisterOptions o;
-  o.across_baseline_fraction = 0;
   Reregisterer rr(rig, o, 61);
   rr.reset(m);
   const double tc = rr.theta_c_deg();
   const StereoFrame frame = gradient_frame(rig, 3);
   std::vector<int> grown;
   bool moment = true;
-  rr.update(frame, at(m, 0, tc - 2), at(m, 0, tc - 1), 0.9, &m, &grown, &moment);
+  const double below = below_tc * tc + below_deg, above = above_tc * tc + above_deg;
+  rr.update(frame, at(m, 0, below), at(m, 0, below + 0.5), 0.9, &m, &grown, &moment);
   EXPECT_FALSE(moment);
   EXPECT_TRUE(grown.empty());
-  rr.update(frame, at(m, 0, tc + 4), at(m, 0, tc + 5), 0.9, &m, &grown, &moment);
+  rr.update(frame, at(m, 0, above), at(m, 0, above + 1), 0.9, &m, &grown, &moment);
   EXPECT_FALSE(moment);
   EXPECT_EQ(grown.size(), 5u);
+}
+
+// A texture serves +- theta_c / 2 across the baseline too.
+TEST(Reregisterer, MixedViewCapturesPitchBeyondHalfThetaC) {
+  expect_pitch_capture({}, 0.5, -1.5, 0.5, 2);
+}
+
+TEST(Reregisterer, WithoutTheAcrossBaselineRulePitchWaitsForAThetaCStep) {
+  ReregisterOptions o;
+  o.across_baseline_fraction = 0;
+  expect_pitch_capture(o, 1, -2, 1, 4);
 }
 
 TEST(Reregisterer, NothingIsCapturedInATurnFasterThanTheCaptureSpeed) {
