@@ -33,4 +33,10 @@ Status LockedKernel::run(std::span<const cv::Mat> images, std::span<const NccJob
   return locked(mutex_, [&] { return inner_.run(images, jobs, results, options, maps); });
 }
 
+Status LockedProjectionKernel::run(std::span<const cv::Mat> images,
+                                   std::span<const ProjectionJob> jobs,
+                                   std::span<ProjectionResult> results) {
+  return locked(mutex_, [&] { return inner_.run(images, jobs, results); });
+}
+
 }  // namespace gazeflow

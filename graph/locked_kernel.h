@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "kernels/ncc.h"
+#include "kernels/projections.h"
 
 namespace gazeflow {
 
@@ -26,6 +27,19 @@ class LockedKernel final : public NccKernel {
 
  private:
   NccKernel& inner_;
+  std::mutex mutex_;
+};
+
+// The same for the projection kernel the sessions' gaze stages share (chapter 6).
+class LockedProjectionKernel final : public ProjectionKernel {
+ public:
+  explicit LockedProjectionKernel(ProjectionKernel& inner) : inner_(inner) {}
+  const char* name() const override { return inner_.name(); }
+  Status run(std::span<const cv::Mat> images, std::span<const ProjectionJob> jobs,
+             std::span<ProjectionResult> results) override;
+
+ private:
+  ProjectionKernel& inner_;
   std::mutex mutex_;
 };
 

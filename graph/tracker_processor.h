@@ -9,8 +9,9 @@ namespace gazeflow {
 
 class TrackerProcessor final : public FrameProcessor {
  public:
+  // projections: for the gaze stage (null = no gaze); shared sessions pass a locked one.
   static Status Create(const StereoRig& rig, const TrackerOptions& options,
-                       std::unique_ptr<TrackerProcessor>* out);
+                       ProjectionKernel* projections, std::unique_ptr<TrackerProcessor>* out);
 
   Status prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request) override {
     return tracker_->prepare(frame, kernel, request);

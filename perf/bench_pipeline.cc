@@ -141,7 +141,8 @@ class MemorySource final : public FrameSource {
   size_t next_ = 0;
 };
 
-void bench_tracking_only(benchmark::State& state) {
+// gaze: the chapter-6 stage too (eye jobs in the NCC batch, pupil projections per frame).
+void bench_tracking_only(benchmark::State& state, bool gaze) {
   const std::string& dir = session_dir();
   SessionReader reader;
   if (Status s = reader.open(dir); !s.ok()) {
@@ -162,7 +163,10 @@ void bench_tracking_only(benchmark::State& state) {
   m.sessions = 1;
   for (auto _ : state) {
     std::unique_ptr<TrackerProcessor> tracker;
-    if (Status s = TrackerProcessor::Create(reader.rig(), tracker_options(RunOptions{}), &tracker);
+    RunOptions ro;
+    ro.gaze = gaze;
+    if (Status s = TrackerProcessor::Create(reader.rig(), tracker_options(ro),
+                                            gaze ? kernels.projections.get() : nullptr, &tracker);
         !s.ok()) {
       state.SkipWithError(s.message().c_str());
       return;
@@ -192,7 +196,7 @@ void bench_tracking_only(benchmark::State& state) {
   m.ok = true;
   m.fps = m.frames / m.wall_s;
   state.counters["stereo_fps"] = m.fps;
-  g_results["tracking_only"] = m;
+  g_results[gaze ? "tracking_only" : "tracking_only_no_gaze"] = m;
 }
 
 void bench_pipeline(benchmark::State& state, Backend backend, int sessions, bool ba) {
@@ -301,7 +305,10 @@ int main(int argc, char** argv) {
   fs::create_directories(g_tmp);
   benchmark::RegisterBenchmark("pipeline/decode_only", bench_decode)
       ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
-  benchmark::RegisterBenchmark("pipeline/cpu/tracking_only_predecoded", bench_tracking_only)
+  benchmark::RegisterBenchmark("pipeline/cpu/tracking_only_predecoded", bench_tracking_only, true)
+      ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RegisterBenchmark("pipeline/cpu/tracking_only_predecoded/gaze:off",
+                               bench_tracking_only, false)
       ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   for (Backend b : {Backend::kCpu, Backend::kVulkan})
     for (int n : {1, 4})
@@ -327,6 +334,7 @@ int main(int argc, char** argv) {
   w.key("hardware_threads").value(static_cast<int>(std::thread::hardware_concurrency()));
   write_measure(w, "decode_only", "decode");
   write_measure(w, "cpu_tracking_only_predecoded", "tracking_only");
+  write_measure(w, "cpu_tracking_only_predecoded_no_gaze", "tracking_only_no_gaze");
   write_measure(w, "cpu_1_session", "cpu_1");
   write_measure(w, "cpu_4_sessions", "cpu_4");
   write_measure(w, "cpu_1_session_no_ba", "cpu_1_no_ba");

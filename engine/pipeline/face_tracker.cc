@@ -14,13 +14,17 @@
 namespace gazeflow {
 
 Status FaceTracker::Create(const StereoRig& rig, const TrackerOptions& options,
-                           std::unique_ptr<FaceTracker>* out) {
+                           ProjectionKernel* projections, std::unique_ptr<FaceTracker>* out) {
   if (Status s = options.Check(); !s.ok()) return Status::Error("tracker options: " + s.message());
   std::unique_ptr<FaceTracker> t(new FaceTracker(rig, options));
   if (Status s = FaceDetector::Create(options.face_cascade, options.detect_downscale, &t->detector_);
       !s.ok())
     return s;
   if (Status s = BaScheduler::Create(rig, options.ba, &t->ba_); !s.ok()) return s;
+  if (projections && options.gaze.enabled) {
+    t->projections_ = projections;
+    if (Status s = EyeStage::Create(rig, options.gaze, &t->eyes_); !s.ok()) return s;
+  }
   *out = std::move(t);
   return Status::Ok();
 }
@@ -57,7 +61,11 @@ TrackerStats FaceTracker::stats() const {
   return s;
 }
 
-Status FaceTracker::release(NccKernel& kernel) { return bank_.release(kernel); }
+Status FaceTracker::release(NccKernel& kernel) {
+  if (eyes_)
+    if (Status s = eyes_->release(kernel); !s.ok()) return s;
+  return bank_.release(kernel);
+}
 
 Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, bool* built) {
   *built = false;
@@ -69,6 +77,9 @@ Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, 
   // The new model replaces the old one (and its atlas slots).
   if (Status s = bank_.load(m, kernel); !s.ok()) return s;
   model_ = std::move(m);
+  // Chapter 6: the eyes are located on the frame the model was built from.
+  if (eyes_)
+    if (Status s = eyes_->init(frame, &model_, kernel, *projections_); !s.ok()) return s;
   extender_.reset(model_);
   reregisterer_.reset(model_);
   health_.reset();
@@ -142,7 +153,9 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
                        : predictor_.predict(frame.index);
   const int radius =
       options_.search_radius_px * (req->reacquire ? options_.reacquire_radius_factor : 1);
-  return add_jobs(req->predicted, radius, kernel, req);
+  if (Status s = add_jobs(req->predicted, radius, kernel, req); !s.ok()) return s;
+  if (eyes_) eyes_->add_jobs(req->predicted, radius, &req->jobs, &req->eye_slots);
+  return Status::Ok();
 }
 
 Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
@@ -209,7 +222,8 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
   out.time_s = frame.time_s;
   diagnostics_ = FrameDiagnostics{};
   diagnostics_.tracked =
-      collect_tracked_features(rig_, model_, req.slots, results, options_.track_threshold);
+      collect_tracked_features(rig_, model_, req.slots, results.first(req.slots.size()),
+                               options_.track_threshold);
   out.n_features = diagnostics_.tracked.n_features;
   // Features whose residual history says they move against the skull stay out of the pose.
   diagnostics_.used = select_tracked_features(
@@ -234,6 +248,11 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
     predictor_.add(frame.index, pose.right_from_model);
     ++frames_with_pose_;
     if (Status s = update_model(frame, kernel, pose); !s.ok()) return s;
+    if (eyes_)
+      if (Status s = eyes_->measure(frame, pose.right_from_model, req.eye_slots,
+                                    results.subspan(req.slots.size()), *projections_, &out.gaze);
+          !s.ok())
+        return s;
   } else {
     state_.pose_missed();
   }

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "base/status.h"
+#include "engine/gaze/eye_stage.h"
 #include "engine/geometry/stereo_rig.h"
 #include "engine/model/face_model.h"
 #include "engine/model/model_extender.h"
@@ -39,13 +40,15 @@
 #include "engine/track/texture_bank.h"
 #include "engine/track/tracked_features.h"
 #include "kernels/ncc.h"
+#include "kernels/projections.h"
 
 namespace gazeflow {
 
 // The NCC jobs a frame needs. Job images index {0: right, 1: left} of the frame.
 struct TrackRequest {
   std::vector<NccJob> jobs;
-  std::vector<TrackSlot> slots;  // slots[i] describes jobs[i]
+  std::vector<TrackSlot> slots;  // slots[i] describes jobs[i], for the face's jobs
+  std::vector<EyeSlot> eye_slots;  // the eye jobs (chapter 6) follow the face's in `jobs`
   bool reacquire = false;        // wide search after a loss
   Pose predicted;                // the pose the windows were placed with (seeds LM)
   FrameResult ready;             // set when no kernel work is needed (searching, init frame)
@@ -77,8 +80,14 @@ struct FrameDiagnostics {
 
 class FaceTracker {
  public:
+  // With a projection kernel the tracker also runs the gaze stage (chapter 6, when
+  // options.gaze.enabled); it must outlive the tracker. Without one, no gaze is reported.
   static Status Create(const StereoRig& rig, const TrackerOptions& options,
-                       std::unique_ptr<FaceTracker>* out);
+                       ProjectionKernel* projections, std::unique_ptr<FaceTracker>* out);
+  static Status Create(const StereoRig& rig, const TrackerOptions& options,
+                       std::unique_ptr<FaceTracker>* out) {
+    return Create(rig, options, nullptr, out);
+  }
   ~FaceTracker();
 
   Status prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* request);
@@ -94,6 +103,7 @@ class FaceTracker {
   TrackerState state() const { return state_.state(); }
   const FaceModel* model() const { return state_.has_model() ? &model_ : nullptr; }
   const FrameDiagnostics& diagnostics() const { return diagnostics_; }
+  const EyeStage* eye_stage() const { return eyes_.get(); }
 
  private:
   FaceTracker(const StereoRig& rig, const TrackerOptions& options);
@@ -118,6 +128,8 @@ class FaceTracker {
   FeatureHealth health_;
   int dropped_ = 0;
   std::unique_ptr<BaScheduler> ba_;
+  ProjectionKernel* projections_ = nullptr;
+  std::unique_ptr<EyeStage> eyes_;  // null: no gaze
   TrackingStateMachine state_;
   FrameDiagnostics diagnostics_;
   int frames_ = 0, frames_with_pose_ = 0;

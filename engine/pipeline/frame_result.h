@@ -2,6 +2,7 @@
 #pragma once
 #include <opencv2/core.hpp>
 
+#include "engine/gaze/gaze_result.h"
 #include "engine/geometry/rotation.h"
 
 namespace gazeflow {
@@ -28,6 +29,7 @@ struct FrameResult {
   double reproj_px = 0;
   TrackerState state = TrackerState::kInitialising;
   bool model_created = false;           // this frame built a (new) model
+  GazeResult gaze;                      // chapter 6 (source kNone without a pose)
 };
 
 }  // namespace gazeflow

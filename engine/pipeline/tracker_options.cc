@@ -10,7 +10,7 @@ Status TrackerOptions::Check() const {
       corners_per_cell < 1 || min_inliers < 4)
     return Status::Error("search radius, grid and inlier minimum must be positive");
   for (const Status& s : {textures.Check(), reregister.Check(), extension.Check(), ba.Check(), health.Check(), model.Check(),
-                          pose.Check(), state.Check(), reacquisition.Check()})
+                          pose.Check(), state.Check(), reacquisition.Check(), gaze.Check()})
     if (!s.ok()) return s;
   return Status::Ok();
 }

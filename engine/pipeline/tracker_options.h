@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/status.h"
+#include "engine/gaze/gaze_options.h"
 #include "engine/match/multisize_rule.h"
 #include "engine/model/model_builder.h"
 #include "engine/model/model_extender.h"
@@ -76,6 +77,7 @@ struct TrackerOptions {
   TrackingStateOptions state;          // loss, re-acquisition, re-initialisation
   ReacquisitionOptions reacquisition;  // the views searched while re-acquiring
   uint32_t seed = 1;                   // RANSAC and cylinder-fit RNG (deterministic)
+  GazeOptions gaze;                    // chapter 6: eyes, gaze and zones
 
   // The tracking sizes (the textures' NCC sizes).
   const std::vector<int>& track_sizes() const { return textures.sizes; }

@@ -17,8 +17,8 @@ const char* const kUsage =
     "\n"
     "Runs `gazeflow run` on every SESSION in one process and one flow graph; the NCC kernel\n"
     "requests of sessions running at the same time share kernel dispatches. Each session\n"
-    "writes ROOT/<its directory name>/poses.csv and summary.json (clashing names get a -2,\n"
-    "-3, ... suffix). Prints one line per session at the end.\n"
+    "writes ROOT/<its directory name>/poses.csv, events.csv and summary.json (clashing\n"
+    "names get a -2, -3, ... suffix). Prints one line per session at the end.\n"
     "\n"
     "options:\n"
     "  -o, --out ROOT         output root, created if missing (required)\n"
@@ -32,6 +32,11 @@ const char* const kUsage =
     "  --reregister R         texture re-registering (§5.2): mixed (default; the thesis'\n"
     "                         mixed camera views) or step (a texture every 10 deg of view)\n"
     "  --extension on|off     model extension on the exposed side (§5.4.1, default on)\n"
+    "  --gaze on|off          eyes, gaze, fixation zones and distraction analytics (ch. 6,\n"
+    "                         default on); off: no events.csv, no statistics/gaze keys in\n"
+    "                         summary.json\n"
+    "  --tasks FILE           task timeline CSV (label,start_s,end_s,zone; docs/analytics.md)\n"
+    "                         for the per-task statistics; a bad file is an error (exit 1)\n"
     "  --ba on|off            bundle adjustment of the model off the frame path (§5.4.2,\n"
     "                         default on)\n"
     "\n"
@@ -64,6 +69,11 @@ int run_batch(int argc, char** argv) {
       !s.ok()) {
     std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
     return kExitUsage;
+  }
+  // Read before any work starts, so a bad timeline fails at once (it names FILE:LINE).
+  if (Status s = load_run_tasks(&options); !s.ok()) {
+    std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
+    return kExitBadInput;
   }
 
   KernelSet kernels;

@@ -1,5 +1,6 @@
 // `gazeflow demo`: the built-in default job. Renders a simulator session with ground truth,
-// runs the pose pipeline on it (as `gazeflow run` does) and prints the evaluator's table.
+// runs the pose pipeline on it (as `gazeflow run` does), prints the evaluator's table and the
+// gaze scores and distraction summary of the run.
 #include <cstdio>
 #include <filesystem>
 
@@ -7,6 +8,7 @@
 #include "host/cli/command.h"
 #include "host/eval/eval_output.h"
 #include "host/eval/evaluator.h"
+#include "host/run/distraction_summary.h"
 #include "host/run/session_runner.h"
 #include "host/sim/simulator.h"
 
@@ -19,7 +21,8 @@ const char* const kUsage =
     "\n"
     "Renders a simulated stereo session (default: 10 s of `driving`) into DIR/session,\n"
     "tracks it into DIR/out (poses.csv, summary.json) and scores it against the ground\n"
-    "truth (DIR/out/eval.json), printing the thesis' Table 7.1 layout. DIR defaults to\n"
+    "truth (DIR/out/eval.json), printing the thesis' Table 7.1 layout, then the zone accuracy,\n"
+    "the gaze error and a summary of the distraction statistics. DIR defaults to\n"
     "./gazeflow-demo. Scenarios (full lengths; the demo renders --seconds of them):\n"
     "yaw_sweep (12 s), pitch_roll (12 s), driving (30 s), night (30 s), fast (10 s),\n"
     "talking (30 s), pitch_wide (15 s), sweep_repeat (30 s).\n";
@@ -102,6 +105,18 @@ int run_demo(int argc, char** argv) {
   }
   std::fputs(format_eval_table(report).c_str(), stdout);
   std::printf("scores written to %s/eval.json\n", out.c_str());
+  // The chapter 6 outputs in brief: the full numbers are in eval.json and summary.json.
+  if (report.zones.available && report.zones.frames > 0)
+    std::printf("zone accuracy (eyes open): %.1f%% of %d frames\n", 100 * report.zones.accuracy,
+                report.zones.frames);
+  else
+    std::printf("zone accuracy (eyes open): no frames to score\n");
+  if (report.gaze.available && report.gaze.error_deg.count > 0)
+    std::printf("mean gaze error: %.2f deg over %d frames\n", report.gaze.error_deg.mean,
+                report.gaze.error_deg.count);
+  else
+    std::printf("mean gaze error: no frames to score\n");
+  if (r.summary.statistics) std::fputs(distraction_summary(*r.summary.statistics).c_str(), stdout);
   return kExitOk;
 }
 

@@ -13,7 +13,9 @@ namespace {
 constexpr const char* kUsage =
     "usage: gazeflow eval SESSION OUT [--lost-deg D] [--blink-below X] [--quiet]\n"
     "  Scores OUT/poses.csv against SESSION/truth.csv relative to init_frame of\n"
-    "  OUT/summary.json; writes OUT/eval.json and prints the thesis Table 7.1 layout.\n"
+    "  OUT/summary.json; writes OUT/eval.json and prints the thesis Table 7.1 layout, then\n"
+    "  the zone, blink, eye-openness, gaze-direction and distraction scores\n"
+    "  (docs/evaluation.md).\n"
     "  --lost-deg D     geodesic error above which a frame counts as lost (default 10)\n"
     "  --blink-below X  eye_open below which the eye counts as closed (default 0.3)\n"
     "  --quiet          do not print the table\n";

@@ -1,5 +1,5 @@
-// `gazeflow run`: one session directory through the session graph -> OUT/poses.csv (row by
-// row) and OUT/summary.json (docs/graph.md).
+// `gazeflow run`: one session directory through the session graph -> OUT/poses.csv and
+// OUT/events.csv (row by row) and OUT/summary.json (docs/graph.md, docs/formats.md).
 #include <cstdio>
 #include <string>
 
@@ -16,7 +16,9 @@ const char* const kUsage =
     "Tracks the head pose through a session directory (rig.yml + left/right frames or\n"
     "videos, see FORMATS.md). Writes OUT/poses.csv one row per frame as frames complete and\n"
     "OUT/summary.json at the end (init_frame, frame counts, tracker statistics, backend,\n"
-    "timings). A progress line is shown on stderr when it is a terminal.\n"
+    "timings). With the gaze stage (default) also OUT/events.csv, the distraction events\n"
+    "as they complete, and the keys statistics and gaze in summary.json (docs/formats.md).\n"
+    "A progress line is shown on stderr when it is a terminal.\n"
     "\n"
     "options:\n"
     "  -o, --out OUT          output directory, created if missing (required)\n"
@@ -28,6 +30,11 @@ const char* const kUsage =
     "  --reregister R         texture re-registering (§5.2): mixed (default; the thesis'\n"
     "                         mixed camera views) or step (a texture every 10 deg of view)\n"
     "  --extension on|off     model extension on the exposed side (§5.4.1, default on)\n"
+    "  --gaze on|off          eyes, gaze, fixation zones and distraction analytics (ch. 6,\n"
+    "                         default on); off: no events.csv, no statistics/gaze keys in\n"
+    "                         summary.json\n"
+    "  --tasks FILE           task timeline CSV (label,start_s,end_s,zone; docs/analytics.md)\n"
+    "                         for the per-task statistics; a bad file is an error (exit 1)\n"
     "  --ba on|off            bundle adjustment of the model off the frame path (§5.4.2,\n"
     "                         default on)\n"
     "\n"
@@ -60,6 +67,11 @@ int run_run(int argc, char** argv) {
       !s.ok()) {
     std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
     return kExitUsage;
+  }
+  // Read before any work starts, so a bad timeline fails at once (it names FILE:LINE).
+  if (Status s = load_run_tasks(&options); !s.ok()) {
+    std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
+    return kExitBadInput;
   }
 
   KernelSet kernels;

@@ -1,4 +1,4 @@
-// Mean / median / p95 / max of an error sample.
+// Mean / median / p90 / p95 / max of an error sample.
 #include "host/eval/error_stats.h"
 
 #include <algorithm>
@@ -23,6 +23,7 @@ ErrorStats summarize_errors(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
   s.median = percentile_sorted(values, 0.5);
+  s.p90 = percentile_sorted(values, 0.90);
   s.p95 = percentile_sorted(values, 0.95);
   s.max = values.back();
   return s;

@@ -1,5 +1,5 @@
-// Summary statistics of an error sample (mean, median, 95th percentile, max) and the angle
-// difference helper the evaluator uses for yaw/pitch/roll errors.
+// Summary statistics of an error sample (mean, median, 90th and 95th percentile, max) and the
+// angle difference helper the evaluator uses for yaw/pitch/roll errors.
 #pragma once
 #include <cmath>
 #include <vector>
@@ -9,6 +9,7 @@ namespace gazeflow {
 struct ErrorStats {
   int count = 0;
   double mean = std::nan(""), median = std::nan(""), p95 = std::nan(""), max = std::nan("");
+  double p90 = std::nan("");
 };
 
 // Percentiles by linear interpolation between order statistics (numpy's default).

@@ -33,6 +33,70 @@ void write_bins(json::JsonWriter& w, const char* key, const std::vector<BinError
   w.end_array();
 }
 
+// Gaze errors report mean / median / p90 (the tail of a gaze estimate is wide: p90, not p95).
+void write_gaze_stats(json::JsonWriter& w, const ErrorStats& s) {
+  w.begin_object();
+  w.key("frames").value(s.count);
+  w.key("mean_deg").value(s.mean);
+  w.key("median_deg").value(s.median);
+  w.key("p90_deg").value(s.p90);
+  w.end_object();
+}
+
+void write_truth_estimate(json::JsonWriter& w, const char* key, double truth, double est,
+                          double diff) {
+  w.key(key).begin_object();
+  w.key("truth").value(truth);
+  w.key("estimate").value(est);
+  w.key("diff").value(diff);
+  w.end_object();
+}
+
+void write_gaze(json::JsonWriter& w, const GazeEval& g) {
+  w.key("gaze");
+  if (!g.available) {
+    w.null();
+    return;
+  }
+  w.begin_object();
+  w.key("frames").value(g.error_deg.count);
+  w.key("mean_deg").value(g.error_deg.mean);
+  w.key("median_deg").value(g.error_deg.median);
+  w.key("p90_deg").value(g.error_deg.p90);
+  w.key("by_source").begin_object();
+  for (const auto& [source, stats] : g.by_source) write_gaze_stats(w.key(source), stats);
+  w.end_object();
+  w.end_object();
+}
+
+void write_distraction(json::JsonWriter& w, const DistractionEval& d) {
+  w.key("distraction");
+  if (!d.available) {
+    w.null();
+    return;
+  }
+  w.begin_object();
+  w.key("frames").value(d.frames);
+  write_truth_estimate(w, "prc", d.prc_truth, d.prc_estimate, d.prc_diff);
+  write_truth_estimate(w, "eyes_off_road_s", d.eyes_off_road_s_truth,
+                       d.eyes_off_road_s_estimate, d.eyes_off_road_s_diff);
+  w.key("blinks").begin_object();
+  w.key("truth").value(d.blinks_truth);
+  w.key("estimate").value(d.blinks_estimate);
+  w.end_object();
+  w.key("events").begin_object();
+  for (const EventMatch& m : d.events) {
+    w.key(m.kind).begin_object();
+    w.key("truth").value(m.truth);
+    w.key("found").value(m.found);
+    w.key("estimated").value(m.estimated);
+    w.key("invented").value(m.invented);
+    w.end_object();
+  }
+  w.end_object();
+  w.end_object();
+}
+
 std::string fmt(double v, const char* spec = "%.2f") {
   if (!std::isfinite(v)) return "-";
   char buf[32];
@@ -104,6 +168,9 @@ std::string eval_report_json(const EvalReport& r) {
     w.key("frames").value(r.zones.frames);
     w.key("correct").value(r.zones.correct);
     w.key("accuracy").value(r.zones.accuracy);
+    w.key("all_frames").value(r.zones.all_frames);
+    w.key("all_correct").value(r.zones.all_correct);
+    w.key("accuracy_all_frames").value(r.zones.accuracy_all_frames);
     w.key("labels").begin_array();
     for (const auto& l : r.zones.labels) w.value(l);
     w.end_array();
@@ -129,6 +196,17 @@ std::string eval_report_json(const EvalReport& r) {
     w.key("recall").value(r.blinks.recall);
     w.end_object();
   }
+  write_gaze(w, r.gaze);
+  w.key("eye_open");
+  if (!r.eye_open.available) {
+    w.null();
+  } else {
+    w.begin_object();
+    w.key("frames").value(r.eye_open.frames);
+    w.key("mean_abs_err").value(r.eye_open.mean_abs_err);
+    w.end_object();
+  }
+  write_distraction(w, r.distraction);
   w.end_object();
   return w.str();
 }
@@ -172,8 +250,10 @@ std::string format_eval_table(const EvalReport& r) {
            fmt(r.frontal_return.excursion_deg, "%.0f"), fmt(r.frontal_return.mean_err_deg),
            std::to_string(r.frontal_return.frames));
   if (r.zones.available) {
-    append(&o, "zone accuracy: %s%% of %s frames with a true zone\n",
+    append(&o, "zone accuracy: %s%% of %s frames with eyes open and a true zone\n",
            fmt(100 * r.zones.accuracy, "%.1f"), std::to_string(r.zones.frames));
+    append(&o, "  all frames with a true zone: %s%% of %s\n",
+           fmt(100 * r.zones.accuracy_all_frames, "%.1f"), std::to_string(r.zones.all_frames));
     size_t width = 0;
     for (const auto& l : r.zones.labels) width = std::max(width, l.size());
     o += "  confusion (rows truth, columns estimate):\n  " + std::string(width + 5, ' ');
@@ -191,6 +271,30 @@ std::string format_eval_table(const EvalReport& r) {
     append(&o, "blinks: precision %s  recall %s  (%s true, %s detected)\n",
            fmt(r.blinks.precision), fmt(r.blinks.recall), std::to_string(r.blinks.truth_blinks),
            std::to_string(r.blinks.estimated_blinks));
+  }
+  if (r.eye_open.available)
+    append(&o, "eye openness: mean |error| %s (%s frames with an estimate)\n",
+           fmt(r.eye_open.mean_abs_err, "%.3f"), std::to_string(r.eye_open.frames));
+  if (r.gaze.available) {
+    const ErrorStats& g = r.gaze.error_deg;
+    append(&o, "gaze direction error (deg): mean %s  median %s  p90 %s  (%s frames, eyes open)\n",
+           fmt(g.mean), fmt(g.median), fmt(g.p90), std::to_string(g.count));
+    for (const auto& [source, s] : r.gaze.by_source)
+      append(&o, "  %-5s mean %s  median %s  p90 %s  (%s frames)\n", source, fmt(s.mean),
+             fmt(s.median), fmt(s.p90), std::to_string(s.count));
+  }
+  if (r.distraction.available) {
+    const DistractionEval& d = r.distraction;
+    append(&o, "distraction, truth / estimate: PRC %s / %s (diff %s)", fmt(d.prc_truth, "%.3f"),
+           fmt(d.prc_estimate, "%.3f"), fmt(d.prc_diff, "%+.3f"));
+    append(&o, ", eyes off road %s / %s s (diff %s)", fmt(d.eyes_off_road_s_truth, "%.1f"),
+           fmt(d.eyes_off_road_s_estimate, "%.1f"), fmt(d.eyes_off_road_s_diff, "%+.1f"));
+    append(&o, ", blinks %s / %s\n", std::to_string(d.blinks_truth),
+           std::to_string(d.blinks_estimate));
+    append(&o, "  %-20s %6s %6s %9s %8s\n", "event", "truth", "found", "estimated", "invented");
+    for (const EventMatch& m : d.events)
+      append(&o, "  %-20s %6s %6s %9s %8s\n", m.kind, std::to_string(m.truth),
+             std::to_string(m.found), std::to_string(m.estimated), std::to_string(m.invented));
   }
   return o;
 }

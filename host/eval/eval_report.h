@@ -1,6 +1,8 @@
 // What `gazeflow eval` measures (docs/evaluation.md): the thesis Table 7.1 layout plus
-// geodesic, translation, robustness, zone and blink scores, and the options behind them.
+// geodesic, translation, robustness, gaze, eye, zone, blink and distraction scores, and the
+// options behind them.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,12 @@ struct EvalOptions {
   // min_excursion_deg, on frames whose true relative rotation is below frontal_deg.
   double min_excursion_deg = 45.0;
   double frontal_deg = 3.0;
+  // Gaze and zones are scored on frames whose true eye_open is at least this (closed eyes
+  // have no gaze to measure).
+  double eyes_open_at_least = 0.5;
+  // DistractionEval: a true and an estimated event match when their times overlap after
+  // widening each by this many seconds on both sides.
+  double event_match_tolerance_s = 0.5;
   Status Check() const;
 };
 
@@ -62,9 +70,12 @@ struct FrontalReturnEval {
 
 struct ZoneEval {
   bool available = false;  // both tables name a zone somewhere
-  int frames = 0;          // frames after init whose truth has a zone
+  int frames = 0;          // frames after init whose truth has a zone, with eyes open
   int correct = 0;
   double accuracy = std::nan("");
+  // The same over every frame after init whose truth has a zone, eyes closed included.
+  int all_frames = 0, all_correct = 0;
+  double accuracy_all_frames = std::nan("");
   // Confusion over all frames after init: rows truth, columns estimate; the last label,
   // kNoZone, stands for an empty zone.
   std::vector<std::string> labels;
@@ -81,6 +92,41 @@ struct BlinkEval {
   double precision = std::nan(""), recall = std::nan("");
 };
 
+// Angle between the estimated gaze direction (poses.csv gaze_d) and the true one, over the
+// frames after init where the estimate has a gaze and the truth has open, unoccluded eyes.
+struct GazeEval {
+  bool available = false;  // the estimate has a gaze direction somewhere
+  ErrorStats error_deg;    // count = frames scored; mean, median, p90 reported
+  // Split by poses.csv's gaze_source (eyes, held, head) when that column exists.
+  std::map<std::string, ErrorStats> by_source;
+};
+
+// Mean |eye_open estimate - truth| over the frames after init where the estimate is known
+// (the mean of the eyes it reports).
+struct EyeOpenEval {
+  bool available = false;
+  int frames = 0;
+  double mean_abs_err = std::nan("");
+};
+
+// Event matching of one kind (DistractionEval).
+struct EventMatch {
+  std::string kind;
+  int truth = 0, found = 0;         // true events; those an estimated event overlaps
+  int estimated = 0, invented = 0;  // estimated events; those overlapping no true event
+};
+
+// The distraction analytics (engine/analytics) run on the truth and on the estimate over the
+// frames after init: PRC, eyes-off-road time, blinks and the events matched by kind.
+struct DistractionEval {
+  bool available = false;  // the truth names a zone and the estimate has a gaze somewhere
+  int frames = 0;
+  double prc_truth = std::nan(""), prc_estimate = std::nan(""), prc_diff = std::nan("");
+  double eyes_off_road_s_truth = 0, eyes_off_road_s_estimate = 0, eyes_off_road_s_diff = 0;
+  int blinks_truth = 0, blinks_estimate = 0;
+  std::vector<EventMatch> events;  // every kind but blink (BlinkEval scores those)
+};
+
 struct EvalReport {
   int init_frame = -1;  // -1: the pipeline created no model, nothing is scored
   int truth_frames = 0, pose_frames = 0, matched_frames = 0;
@@ -94,6 +140,9 @@ struct EvalReport {
   FrontalReturnEval frontal_return;  // scored only after an excursion >= min_excursion_deg
   ZoneEval zones;
   BlinkEval blinks;
+  GazeEval gaze;
+  EyeOpenEval eye_open;
+  DistractionEval distraction;
 };
 
 }  // namespace gazeflow

@@ -6,8 +6,10 @@
 #include <map>
 
 #include "engine/geometry/rotation.h"
+#include "host/eval/distraction_metrics.h"
 #include "host/eval/eval_output.h"
 #include "host/eval/event_metrics.h"
+#include "host/eval/gaze_metrics.h"
 #include "host/eval/rotation_metrics.h"
 #include "host/eval/translation_metrics.h"
 #include "host/eval/zone_metrics.h"
@@ -39,6 +41,11 @@ bool finite3(double x, double y, double z) {
   return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
 }
 
+// The estimate has a gaze on this row: what the pipeline's GazeSample calls valid.
+bool has_gaze(const PoseRow& p) {
+  return p.success && finite3(p.gaze_d[0], p.gaze_d[1], p.gaze_d[2]);
+}
+
 }  // namespace
 
 Status EvalOptions::Check() const {
@@ -49,6 +56,10 @@ Status EvalOptions::Check() const {
     return Status::Error("blink_match_tolerance_frames must be >= 0");
   if (!(min_excursion_deg > 0) || !(frontal_deg > 0))
     return Status::Error("min_excursion_deg and frontal_deg must be > 0");
+  if (!(eyes_open_at_least >= 0 && eyes_open_at_least <= 1))
+    return Status::Error("eyes_open_at_least must be in [0, 1]");
+  if (!(event_match_tolerance_s >= 0))
+    return Status::Error("event_match_tolerance_s must be >= 0");
   return Status::Ok();
 }
 
@@ -87,7 +98,10 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
   std::vector<double> true_angle, frame_err;  // per frame after init: |R_gt_rel|, error or NaN
   std::vector<bool> lost;
   std::vector<std::string> truth_zone, est_zone;
+  std::vector<bool> eyes_open;  // truth eye_open >= eyes_open_at_least
   std::vector<TranslationSample> translation;
+  std::vector<GazeErrorSample> gaze_errors;
+  std::vector<GazeSample> truth_samples, est_samples;  // the distraction analytics' input
   // The truth timeline from model creation on (std::map iterates in frame order).
   for (auto it = truth_at.lower_bound(std::max(r.init_frame, 0)); it != truth_at.end(); ++it) {
     const TruthRow& t = *it->second;
@@ -125,6 +139,18 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
     est_open.push_back(p ? estimated_eye_open(*p) : std::nan(""));
     truth_zone.push_back(t.zone);
     est_zone.push_back(p ? p->zone : std::string());
+    eyes_open.push_back(t.eye_open >= options.eyes_open_at_least);
+    // The gaze is absolute (right camera frame), so it is compared with the absolute truth.
+    if (p && has_gaze(*p) && eyes_open.back() && !t.occluded) {
+      const double err = direction_angle_deg({p->gaze_d[0], p->gaze_d[1], p->gaze_d[2]},
+                                             true_gaze_direction(t));
+      if (std::isfinite(err)) gaze_errors.push_back({err, p->gaze_source});
+    }
+    // Both sides on the truth's clock, so their events compare in the same time base.
+    truth_samples.push_back({t.frame, t.time_s, true, t.zone, t.eye_open});
+    GazeSample e{t.frame, t.time_s, p && has_gaze(*p), "", est_open.back()};
+    if (e.valid) e.zone = p->zone;
+    est_samples.push_back(e);
   }
   if (r.frames_after_init > 0)
     r.success_rate = static_cast<double>(r.success_frames) / r.frames_after_init;
@@ -141,8 +167,18 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
   const bool est_zones = std::any_of(poses.begin(), poses.end(),
                                      [](const PoseRow& p) { return !p.zone.empty(); });
   if (truth_zones && est_zones) {
-    r.zones = zone_confusion(truth_zone, est_zone);
+    r.zones = zone_confusion(truth_zone, est_zone, eyes_open);
     r.zones.available = true;
+  }
+  const bool est_gaze = std::any_of(poses.begin(), poses.end(), has_gaze);
+  if (est_gaze) {
+    r.gaze = gaze_scores(gaze_errors);
+    r.gaze.available = true;
+  }
+  if (truth_zones && est_gaze) {
+    if (Status d = distraction_scores(truth_samples, est_samples, options, &r.distraction); !d)
+      return Status::Error(sources.truth + ": distraction analytics: " + d.message());
+    r.distraction.available = true;
   }
   const bool est_eyes = std::any_of(poses.begin(), poses.end(), [](const PoseRow& p) {
     return !std::isnan(estimated_eye_open(p));
@@ -150,6 +186,8 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
   if (est_eyes) {
     r.blinks = blink_scores(truth_open, est_open, options);
     r.blinks.available = true;
+    r.eye_open = eye_open_error(truth_open, est_open);
+    r.eye_open.available = true;
   }
   *report = std::move(r);
   return Status::Ok();

@@ -9,6 +9,7 @@ const char* const kPosesHeader =
     "frame,time_s,success,confidence,yaw_deg,pitch_deg,roll_deg,tx_mm,ty_mm,tz_mm,"
     "n_features,n_inliers,reproj_px,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz,"
     "eye_open_right,eye_open_left,zone";
+const char* const kPosesExtraHeader = "gaze_source,eye_yaw_deg,eye_pitch_deg";
 
 std::string format_pose_row(const PoseRow& r) {
   using csv::num;
@@ -23,6 +24,8 @@ std::string format_pose_row(const PoseRow& r) {
   for (double v : r.gaze_d) add(v);
   add(r.eye_open_right), add(r.eye_open_left);
   s += "," + r.zone;
+  s += "," + r.gaze_source;
+  add(r.eye_yaw_deg), add(r.eye_pitch_deg);
   return s;
 }
 
@@ -79,6 +82,12 @@ Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows) {
     if (!(s = opt(19, &r.eye_open_right))) return s;
     if (!(s = opt(20, &r.eye_open_left))) return s;
     r.zone = f[21];
+    if (f.size() >= expected.size() + 3 && header.size() >= expected.size() + 3 &&
+        header[22] == "gaze_source") {
+      r.gaze_source = f[22];
+      if (!(s = opt(23, &r.eye_yaw_deg))) return s;
+      if (!(s = opt(24, &r.eye_pitch_deg))) return s;
+    }
     if (r.success && (std::isnan(r.yaw_deg) || std::isnan(r.pitch_deg) || std::isnan(r.roll_deg)))
       return Status::Error(where + "success=1 but a rotation column is empty");
     rows->push_back(std::move(r));
@@ -90,7 +99,7 @@ Status PosesWriter::open(const std::string& path) {
   path_ = path;
   out_.open(path, std::ios::trunc);
   if (!out_) return Status::Error(path + ": cannot open for writing");
-  out_ << kPosesHeader << '\n';
+  out_ << kPosesHeader << ',' << kPosesExtraHeader << '\n';
   out_.flush();
   return out_ ? Status::Ok() : Status::Error(path + ": write failed");
 }

@@ -24,9 +24,16 @@ struct PoseRow {
   double gaze_d[3] = {kNoValue, kNoValue, kNoValue};
   double eye_open_right = kNoValue, eye_open_left = kNoValue;
   std::string zone;
+  // Columns added after FORMATS.md's (docs/formats.md): where the gaze came from (eyes,
+  // held, head, empty) and the estimated eye-in-head angles.
+  std::string gaze_source;
+  double eye_yaw_deg = kNoValue, eye_pitch_deg = kNoValue;
 };
 
+// FORMATS.md's columns; readers accept files that end there.
 extern const char* const kPosesHeader;
+// The columns gazeflow appends after them.
+extern const char* const kPosesExtraHeader;
 
 std::string format_pose_row(const PoseRow& r);
 Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows);

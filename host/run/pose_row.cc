@@ -19,6 +19,16 @@ PoseRow to_pose_row(const FrameResult& r) {
     row.ty_mm = r.translation_mm[1];
     row.tz_mm = r.translation_mm[2];
     row.reproj_px = r.reproj_px;
+    const GazeResult& g = r.gaze;
+    if (g.source != GazeSource::kNone) {
+      for (int i = 0; i < 3; ++i) row.gaze_o[i] = g.ray.origin[i], row.gaze_d[i] = g.ray.dir[i];
+      row.zone = g.zone_name;
+      row.gaze_source = gaze_source_name(g.source);
+      row.eye_yaw_deg = g.eye_yaw_deg;
+      row.eye_pitch_deg = g.eye_pitch_deg;
+    }
+    row.eye_open_right = g.eye_open[0];
+    row.eye_open_left = g.eye_open[1];
   }
   return row;
 }

@@ -1,5 +1,5 @@
-// FrameResult (pipeline) -> PoseRow (poses.csv, FORMATS.md): pose columns only when the frame
-// has a pose; gaze, eye and zone columns stay empty until the gaze stage exists.
+// FrameResult (pipeline) -> PoseRow (poses.csv, FORMATS.md + docs/formats.md): pose and eye
+// columns only when the frame has a pose, gaze and zone columns only when it also has a gaze.
 #pragma once
 #include "engine/pipeline/frame_result.h"
 #include "host/io/poses_csv.h"

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <thread>
 
+#include "host/io/tasks_csv.h"
+
 namespace gazeflow {
 
 namespace {
@@ -32,7 +34,8 @@ Status RunOptions::Check() const {
 
 const std::vector<std::string>& run_option_names() {
   static const std::vector<std::string> names{"backend",   "pose",      "max-frames", "seed",
-                                              "in-flight", "reregister", "extension", "ba"};
+                                              "in-flight", "reregister", "extension", "ba",
+                                              "gaze",      "tasks"};
   return names;
 }
 
@@ -71,12 +74,17 @@ Status parse_run_options(const std::function<std::optional<std::string>(const st
     else return Status::Error("--reregister must be mixed or step (got '" + *v + "')");
   }
   for (const auto& [name, flag] : {std::pair<const char*, bool*>{"extension", &o.extension},
-                                   {"ba", &o.bundle_adjustment}}) {
+                                   {"ba", &o.bundle_adjustment},
+                                   {"gaze", &o.gaze}}) {
     if (auto v = get(name)) {
       if (*v != "on" && *v != "off")
         return Status::Error(std::string("--") + name + " must be on or off (got '" + *v + "')");
       *flag = *v == "on";
     }
+  }
+  if (auto v = get("tasks")) {
+    if (v->empty()) return Status::Error("--tasks needs a file name");
+    o.tasks_file = *v;
   }
   if (auto v = get("j")) {
     if (!parse_int(*v, 1, 4096, &n))
@@ -85,6 +93,11 @@ Status parse_run_options(const std::function<std::optional<std::string>(const st
   }
   *out = o;
   return Status::Ok();
+}
+
+Status load_run_tasks(RunOptions* o) {
+  o->tasks.clear();
+  return o->tasks_file.empty() ? Status::Ok() : read_tasks_csv(o->tasks_file, &o->tasks);
 }
 
 const char* pose_solver_name(PoseSolver s) { return s == PoseSolver::kPosit ? "posit" : "lm"; }
@@ -96,6 +109,7 @@ TrackerOptions tracker_options(const RunOptions& o) {
   t.reregister.policy = o.reregister;
   t.extension.enabled = o.extension;
   t.ba.enabled = o.bundle_adjustment;
+  t.gaze.enabled = o.gaze;
   return t;
 }
 

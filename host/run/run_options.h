@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/status.h"
+#include "engine/analytics/task_timeline.h"
 #include "engine/pipeline/face_tracker.h"
 #include "graph/session_graph.h"
 #include "kernels/backend.h"
@@ -26,6 +27,11 @@ struct RunOptions {
   ReregisterPolicy reregister = ReregisterPolicy::kMixedView;
   bool extension = true;
   bool bundle_adjustment = true;
+  bool gaze = true;  // chapter 6: eyes, gaze, zones and the distraction analytics
+  // --tasks FILE: the task timeline of every session's analytics. parse_run_options only
+  // records the path; load_run_tasks reads it into `tasks`.
+  std::string tasks_file;
+  std::vector<TaskInterval> tasks;
 
   Status Check() const;
 };
@@ -37,6 +43,9 @@ const std::vector<std::string>& run_option_names();
 // option and the bad value (a usage error).
 Status parse_run_options(const std::function<std::optional<std::string>(const std::string&)>& get,
                          RunOptions* out);
+
+// Reads o->tasks_file (when set) into o->tasks; the error names the file and line (bad input).
+Status load_run_tasks(RunOptions* o);
 
 const char* pose_solver_name(PoseSolver s);
 

@@ -1,12 +1,16 @@
-// Session directories -> SessionGraph -> poses.csv + summary.json.
+// Session directories -> SessionGraph -> poses.csv, events.csv + summary.json.
 #include "host/run/session_runner.h"
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "graph/locked_kernel.h"
 #include "graph/session_graph.h"
 #include "graph/tracker_processor.h"
 #include "host/io/session_reader.h"
+#include "host/io/zones_yaml.h"
 #include "host/run/reader_source.h"
 #include "host/run/session_output.h"
 
@@ -40,6 +44,17 @@ struct Running {
 
 }  // namespace
 
+// zones.yml of the session, or the default cabin when it has none.
+static Status session_zones(const std::string& session_dir, std::vector<Zone>* zones) {
+  const std::string path = session_dir + "/zones.yml";
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    *zones = default_cabin_zones();
+    return Status::Ok();
+  }
+  return load_zones(path, zones);
+}
+
 int worse_exit(int a, int b) { return severity(a) >= severity(b) ? a : b; }
 
 Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& options,
@@ -49,6 +64,8 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
   reports->assign(jobs.size(), SessionReport{});
   const TrackerOptions tracker = tracker_options(options);
 
+  // The sessions' gaze stages share the kernel set's projection kernel.
+  LockedProjectionKernel projections(*kernels.projections);
   std::vector<std::unique_ptr<Running>> running;
   for (size_t i = 0; i < jobs.size(); ++i) {
     SessionReport& rep = (*reports)[i];
@@ -57,8 +74,16 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     auto r = std::make_unique<Running>();
     r->report = &rep;
     Status s = r->reader.open(jobs[i].session_dir);
-    if (s.ok()) s = TrackerProcessor::Create(r->reader.rig(), tracker, &r->processor);
-    if (s.ok()) s = r->output.open(jobs[i].out_dir);
+    // Chapter 6 classifies the gaze against the session's zones (or the default cabin).
+    TrackerOptions session_tracker = tracker;
+    if (s.ok()) s = session_zones(jobs[i].session_dir, &session_tracker.gaze.zones);
+    if (s.ok())
+      s = TrackerProcessor::Create(r->reader.rig(), session_tracker,
+                                   options.gaze ? &projections : nullptr, &r->processor);
+    // Without the gaze stage there are no zones or eyes to analyse (docs/formats.md).
+    std::optional<AnalyticsSetup> analytics;
+    if (options.gaze) analytics = AnalyticsSetup{AnalyticsOptions{}, options.tasks};
+    if (s.ok()) s = r->output.open(jobs[i].out_dir, analytics);
     if (!s.ok()) {
       rep.exit_code = kExitBadInput;
       rep.message = s.message();
@@ -99,6 +124,8 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
   for (auto& rp : running) {
     Running& r = *rp;
     const Status released = r.processor->tracker().release(*kernels.ncc);
+    // The session is over however it ended: close its open glances and events.
+    const Status finished = r.output.finish();
     SessionReport& rep = *r.report;
     const TrackerStats st = r.processor->tracker().stats();
     RunSummary& sum = rep.summary;
@@ -127,6 +154,11 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     sum.fps = sum.wall_s > 0 ? sum.frames / sum.wall_s : 0;
     if (!graph_status.ok() && r.end_status.ok()) r.end_status = graph_status;
     if (!released.ok() && r.end_status.ok()) r.end_status = released;
+    if (!finished.ok() && r.end_status.ok()) r.end_status = finished;
+    if (const SessionAnalytics* a = r.output.analytics()) {
+      sum.statistics = a->statistics();
+      sum.gaze = a->gaze();
+    }
     if (!r.end_status.ok()) sum.error = r.end_status.message();
 
     if (!sum.error.empty()) {

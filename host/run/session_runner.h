@@ -1,6 +1,6 @@
 // Runs session directories through one SessionGraph (the `run` and `batch` commands): opens
-// each session, writes OUT/poses.csv row by row and OUT/summary.json at its end, and says
-// per session how it ended (exit code and one-line message).
+// each session, writes OUT/poses.csv (and with the gaze stage OUT/events.csv) row by row and
+// OUT/summary.json at its end, and says per session how it ended (exit code and message).
 //
 //   KernelSet kernels;  make_kernel_set({options.backend}, &kernels);
 //   std::vector<SessionReport> reports;

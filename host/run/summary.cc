@@ -3,6 +3,7 @@
 
 #include "host/io/atomic_file.h"
 #include "host/io/json.h"
+#include "host/run/statistics_json.h"
 
 namespace gazeflow {
 
@@ -32,6 +33,8 @@ std::string summary_json(const RunSummary& s) {
   w.key("ba_last_rms_px").value(s.ba_last_rms_px);
   w.key("ba_stopped").value(s.ba_stopped);
   w.key("reregister").value(s.reregister);
+  if (s.statistics) write_statistics_json(w.key("statistics"), *s.statistics);
+  if (s.gaze) write_gaze_json(w.key("gaze"), *s.gaze);
   if (!s.error.empty()) w.key("error").value(s.error);
   w.end_object();
   return w.str();

@@ -1,13 +1,25 @@
 // summary.json of a processed session (FORMATS.md "Outputs"): init_frame, frame counts,
-// tracker statistics, backend and timings.
+// tracker statistics, backend and timings; with the gaze stage also the distraction
+// statistics and the gaze counters (docs/formats.md).
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "base/status.h"
+#include "engine/analytics/session_statistics.h"
 
 namespace gazeflow {
+
+// The "gaze" key: the ocular radius of the last frame that had a gaze, and frames per gaze
+// source (indexed by GazeSource: none, eyes, held, head).
+struct GazeSummary {
+  bool has_gaze = false;
+  double ocular_radius_mm = std::nan("");
+  bool radius_converged = false;
+  int frames_by_source[4] = {0, 0, 0, 0};
+};
 
 struct RunSummary {
   std::string session;       // the input session directory
@@ -31,6 +43,9 @@ struct RunSummary {
   double ba_solve_ms = 0, ba_last_rms_px = 0;
   bool ba_stopped = false;
   std::string reregister;  // mixed | step
+  // Written as "statistics" and "gaze" when set (the gaze stage ran: --gaze on).
+  std::optional<SessionStatistics> statistics;
+  std::optional<GazeSummary> gaze;
 };
 
 std::string summary_json(const RunSummary& s);

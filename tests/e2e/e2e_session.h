@@ -1,5 +1,6 @@
 // End-to-end helper for the accuracy tests: renders a simulator session in memory, runs the
-// FaceTracker on it with the CPU kernels and scores the poses with the evaluator.
+// FaceTracker (pose and gaze, against the simulator's zones) on it with the CPU kernels and
+// scores the poses with the evaluator.
 #pragma once
 #include <cstdio>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "host/run/pose_row.h"
 #include "host/sim/simulator.h"
 #include "kernels/ncc.h"
+#include "kernels/projections.h"
 
 namespace gazeflow::e2e {
 
@@ -33,8 +35,10 @@ inline E2eRun run_scenario(const std::string& scenario, double seconds, int fram
   Status s = Simulator::Create(so, &sim);
   EXPECT_TRUE(s.ok()) << s.message();
   if (!s.ok()) return run;
+  if (options.gaze.zones.empty()) options.gaze.zones = sim->zones();
+  auto projections = make_projection_kernel_cpu();
   std::unique_ptr<FaceTracker> tracker;
-  s = FaceTracker::Create(sim->rig(), options, &tracker);
+  s = FaceTracker::Create(sim->rig(), options, projections.get(), &tracker);
   EXPECT_TRUE(s.ok()) << s.message();
   if (!s.ok()) return run;
   auto kernel = make_ncc_kernel_cpu();

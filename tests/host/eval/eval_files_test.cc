@@ -44,7 +44,7 @@ std::unique_ptr<SessionFiles> write_session(const std::string& name, int frames,
   std::string t = std::string(kTruthHeader) + "\n";
   for (const auto& r : truth) t += format_truth_row(r) + "\n";
   write_text(f.session / "truth.csv", t);
-  std::string p = std::string(kPosesHeader) + "\n";
+  std::string p = std::string(kPosesHeader) + "," + kPosesExtraHeader + "\n";
   for (const auto& r : testing::poses_from_truth(truth, init)) p += format_pose_row(r) + "\n";
   write_text(f.out / "poses.csv", p);
   write_text(f.out / "summary.json", "{\"frames\": " + std::to_string(frames) +
@@ -90,6 +90,9 @@ TEST(EvalFiles, WritesEvalJsonWithTheKeysToolsRead) {
   EXPECT_EQ(v.find("lost_fraction")->number, 0.0);
   EXPECT_TRUE(v.find("zones")->is_object());
   EXPECT_TRUE(v.find("blinks")->is_object());
+  for (const char* k : {"gaze", "eye_open", "distraction"})
+    EXPECT_TRUE(v.find(k) && v.find(k)->is_object()) << k;
+  EXPECT_NE(v.find("zones")->find("accuracy_all_frames"), nullptr);
   EXPECT_EQ(v.find("frames")->find("after_init")->number, 393);
 }
 
@@ -176,6 +179,9 @@ TEST(EvalCli, PrintsTableAndWritesJson) {
   const std::string out = read_text(log);
   EXPECT_NE(out.find("thesis"), std::string::npos) << out;
   EXPECT_NE(out.find("[45,90]"), std::string::npos) << out;
+  EXPECT_NE(out.find("gaze direction error"), std::string::npos) << out;
+  EXPECT_NE(out.find("eyes open and a true zone"), std::string::npos) << out;
+  EXPECT_NE(out.find("off_road_glance"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(f.out / "eval.json"));
 }
 

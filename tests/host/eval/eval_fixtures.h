@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "engine/gaze/zones.h"
 #include "engine/geometry/rotation.h"
 #include "host/io/poses_csv.h"
 #include "host/io/truth_csv.h"
@@ -15,7 +16,8 @@
 namespace gazeflow::testing {
 
 // A head that sweeps yaw over +-70, pitch over +-40 and roll over +-25 degrees at 30 fps
-// while translating, blinking every 3 s for 5 frames and looking at zones by yaw.
+// while translating and moving the eyes, blinking every 3 s for 5 frames and looking at
+// zones by yaw.
 inline std::vector<TruthRow> make_truth(int n, double fps = 30.0) {
   std::vector<TruthRow> rows;
   for (int i = 0; i < n; ++i) {
@@ -29,6 +31,8 @@ inline std::vector<TruthRow> make_truth(int n, double fps = 30.0) {
     r.tx_mm = 20 + 30 * std::sin(2 * M_PI * 2 * s);
     r.ty_mm = -10 + 15 * std::cos(2 * M_PI * 3 * s);
     r.tz_mm = 700 + 50 * std::sin(2 * M_PI * s);
+    r.eye_yaw_deg = 15 * std::sin(2 * M_PI * 4 * s);
+    r.eye_pitch_deg = -8 * std::cos(2 * M_PI * 6 * s);
     r.eye_open = (i % 90) >= 40 && (i % 90) < 45 ? 0.05 : 0.9;
     r.zone = r.yaw_deg > 30 ? "mirror_left" : r.yaw_deg < -30 ? "mirror_right" : "road_center";
     rows.push_back(r);
@@ -36,8 +40,15 @@ inline std::vector<TruthRow> make_truth(int n, double fps = 30.0) {
   return rows;
 }
 
+// The true gaze direction of a truth row (absolute, right camera frame).
+inline cv::Vec3d truth_gaze(const TruthRow& t) {
+  return rotation_from_ypr({t.yaw_deg, t.pitch_deg, t.roll_deg}) *
+         eye_direction_in_head(t.eye_yaw_deg, t.eye_pitch_deg);
+}
+
 // What a perfect tracker reports: rotation relative to init_frame, translation of a model
-// centre at head-frame offset `offset_mm`, no pose before init_frame.
+// centre at head-frame offset `offset_mm`, the true gaze (source "eyes"), no pose before
+// init_frame.
 inline std::vector<PoseRow> poses_from_truth(const std::vector<TruthRow>& truth, int init_frame,
                                              cv::Vec3d offset_mm = {0, 0, 0}) {
   const auto& t0 = truth[init_frame];
@@ -59,6 +70,10 @@ inline std::vector<PoseRow> poses_from_truth(const std::vector<TruthRow>& truth,
       p.reproj_px = 0.5;
       p.eye_open_right = p.eye_open_left = t.eye_open;
       p.zone = t.zone;
+      const cv::Vec3d g = truth_gaze(t);
+      p.gaze_o[0] = t.tx_mm, p.gaze_o[1] = t.ty_mm, p.gaze_o[2] = t.tz_mm;
+      for (int k = 0; k < 3; ++k) p.gaze_d[k] = g[k];
+      p.gaze_source = "eyes";
     }
     poses.push_back(p);
   }

@@ -61,6 +61,21 @@ TEST(Evaluator, TruthItselfScoresZero) {
   EXPECT_GT(r.blinks.truth_blinks, 5);
   EXPECT_DOUBLE_EQ(r.blinks.precision, 1.0);
   EXPECT_DOUBLE_EQ(r.blinks.recall, 1.0);
+  ASSERT_TRUE(r.gaze.available);
+  EXPECT_GT(r.gaze.error_deg.count, 700);  // blink frames are not scored
+  EXPECT_NEAR(r.gaze.error_deg.max, 0.0, 1e-6);
+  ASSERT_TRUE(r.eye_open.available);
+  EXPECT_NEAR(r.eye_open.mean_abs_err, 0.0, 1e-12);
+  ASSERT_TRUE(r.distraction.available);
+  EXPECT_NEAR(r.distraction.prc_diff, 0.0, 1e-12);
+  EXPECT_NEAR(r.distraction.eyes_off_road_s_diff, 0.0, 1e-12);
+  EXPECT_GT(r.distraction.eyes_off_road_s_truth, 1.0);  // the fixture looks at the mirrors
+  EXPECT_EQ(r.distraction.blinks_estimate, r.distraction.blinks_truth);
+  for (const EventMatch& m : r.distraction.events) {
+    EXPECT_EQ(m.found, m.truth) << m.kind;
+    EXPECT_EQ(m.estimated, m.truth) << m.kind;
+    EXPECT_EQ(m.invented, 0) << m.kind;
+  }
 }
 
 TEST(Evaluator, RotationIsScoredRelativeToInitFrame) {
@@ -225,18 +240,26 @@ TEST(Evaluator, InconsistentInputsAreErrors) {
 TEST(Evaluator, ZoneConfusionCountsMistakes) {
   const auto truth = make_truth(300);
   auto poses = poses_from_truth(truth, 0);
-  int truth_zone_frames = 0, wrong = 0;
+  int truth_zone_frames = 0, wrong = 0, open_frames = 0, wrong_open = 0;
   for (size_t i = 0; i < poses.size(); ++i) {
+    const bool open = truth[i].eye_open >= 0.5;
     truth_zone_frames += !truth[i].zone.empty();
-    if (i % 10 == 0) {
+    open_frames += open && !truth[i].zone.empty();
+    // Every 10th frame is wrong, and so is every blink frame (a held gaze gone astray).
+    if (i % 10 == 0 || !open) {
       poses[i].zone = truth[i].zone == "road_center" ? "phone" : "";
       ++wrong;
+      wrong_open += open;
     }
   }
   const auto r = score(truth, poses, 0);
   ASSERT_TRUE(r.zones.available);
-  EXPECT_EQ(r.zones.frames, truth_zone_frames);
-  EXPECT_EQ(r.zones.correct, truth_zone_frames - wrong);
+  ASSERT_LT(open_frames, truth_zone_frames);  // the fixture blinks
+  EXPECT_EQ(r.zones.frames, open_frames);
+  EXPECT_EQ(r.zones.correct, open_frames - wrong_open);
+  EXPECT_EQ(r.zones.all_frames, truth_zone_frames);
+  EXPECT_EQ(r.zones.all_correct, truth_zone_frames - wrong);
+  EXPECT_LT(r.zones.accuracy_all_frames, r.zones.accuracy);
   // Labels: sorted names, then the "no zone" column.
   ASSERT_EQ(r.zones.labels.size(), 5u);
   EXPECT_EQ(r.zones.labels.back(), kNoZone);
@@ -253,10 +276,16 @@ TEST(Evaluator, ZoneConfusionCountsMistakes) {
 TEST(Evaluator, NoZonesOrEyesInEstimateMeansNotAvailable) {
   const auto truth = make_truth(100);
   auto poses = poses_from_truth(truth, 0);
-  for (auto& p : poses) p.zone.clear(), p.eye_open_left = p.eye_open_right = kNoValue;
+  for (auto& p : poses) {
+    p.zone.clear(), p.eye_open_left = p.eye_open_right = kNoValue;
+    p.gaze_d[0] = p.gaze_d[1] = p.gaze_d[2] = kNoValue;
+  }
   const auto r = score(truth, poses, 0);
   EXPECT_FALSE(r.zones.available);
   EXPECT_FALSE(r.blinks.available);
+  EXPECT_FALSE(r.gaze.available);
+  EXPECT_FALSE(r.eye_open.available);
+  EXPECT_FALSE(r.distraction.available);
 }
 
 }  // namespace

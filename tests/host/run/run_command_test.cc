@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "engine/analytics/event.h"
 #include "host/io/json.h"
 #include "host/io/poses_csv.h"
 #include "host/sim/simulator.h"
@@ -133,7 +134,7 @@ TEST_F(RunCommand, WritesOneRowPerFrameAndSummary) {
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << "progress line on a non-terminal";
 
   const std::string csv = slurp(out / "poses.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), kPosesHeader);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), std::string(kPosesHeader) + "," + kPosesExtraHeader);
   EXPECT_EQ(count_lines(csv), kFrames + 1);
   std::vector<PoseRow> rows;
   ASSERT_TRUE(read_poses_csv((out / "poses.csv").string(), &rows).ok());
@@ -157,6 +158,54 @@ TEST_F(RunCommand, WritesOneRowPerFrameAndSummary) {
   EXPECT_EQ(s.find("error"), nullptr);
   for (const char* k : {"success_rate_after_init", "losses", "reacquired", "device", "wall_s"})
     EXPECT_NE(s.find(k), nullptr) << k;
+
+  // The gaze stage is on by default: events.csv (at least its header) and the analytics keys.
+  const std::string events = slurp(out / "events.csv");
+  EXPECT_EQ(events.substr(0, events.find('\n')), kEventsCsvHeader);
+  const json::Value* st = s.find("statistics");
+  ASSERT_TRUE(st && st->is_object());
+  EXPECT_EQ(st->find("frames")->number, kFrames);
+  EXPECT_TRUE(st->find("event_counts")->is_object());
+  ASSERT_TRUE(s.find("gaze") && s.find("gaze")->is_object());
+  double by_source = 0;
+  for (const auto& [name, n] : s.find("gaze")->find("frames")->object) by_source += n.number;
+  EXPECT_EQ(by_source, kFrames);
+}
+
+TEST_F(RunCommand, GazeOffWritesNoAnalytics) {
+  const fs::path out = root_ / "out_gaze_off";
+  const Result r = gazeflow("run " + session_ + " -o " + out.string() +
+                            " --backend cpu --max-frames 6 --gaze off");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out / "events.csv"));
+  const json::Value s = summary(out);
+  EXPECT_EQ(s.find("statistics"), nullptr);
+  EXPECT_EQ(s.find("gaze"), nullptr);
+}
+
+TEST_F(RunCommand, BadTasksFileNamesFileAndLine) {
+  const std::string tasks = (root_ / "tasks_bad.csv").string();
+  std::ofstream(tasks) << "label,start_s,end_s,zone\nradio,1,2,gps\nradio,x,,\n";
+  const fs::path out = root_ / "out_tasks_bad";
+  for (const char* cmd : {"run ", "batch "}) {
+    const Result r = gazeflow(cmd + session_ + " -o " + out.string() + " --backend cpu --tasks " + tasks);
+    EXPECT_EQ(r.code, 1) << cmd << r.err;
+    EXPECT_NE(r.err.find(tasks + ":3: start_s"), std::string::npos) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;  // read before the backend starts
+  }
+  EXPECT_FALSE(fs::exists(out));
+  // A good timeline gives per-task statistics.
+  const std::string good = (root_ / "tasks_good.csv").string();
+  std::ofstream(good) << "label,start_s,end_s,zone\nfirst half,0,0.5,road_center\n";
+  const Result ok = gazeflow("run " + session_ + " -o " + out.string() +
+                             " --backend cpu --max-frames 20 --tasks " + good);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const json::Value sum = summary(out);
+  ASSERT_TRUE(sum.find("statistics") && sum.find("statistics")->find("tasks"));
+  const auto& t = sum.find("statistics")->find("tasks")->array;
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].find("label")->string, "first half");
+  EXPECT_EQ(t[0].find("frames")->number, 15);
 }
 
 TEST_F(RunCommand, BatchMatchesRunAndDedupesNames) {

@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
+
+#include <unistd.h>
 
 #include "host/run/session_runner.h"
 
@@ -63,6 +68,42 @@ TEST(RunOptions, ErrorsNameTheOption) {
     ASSERT_FALSE(s.ok()) << b.begin()->first << "=" << b.begin()->second;
     EXPECT_NE(s.message().find(b.begin()->first), std::string::npos) << s.message();
   }
+}
+
+// --tasks: parse_run_options keeps the path, load_run_tasks reads it; errors name FILE:LINE.
+TEST(RunOptions, TasksFile) {
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("gazeflow_run_tasks_" + std::to_string(::getpid())))
+                              .string();
+  std::filesystem::create_directories(dir);
+  const std::string good = dir + "/tasks.csv", bad = dir + "/bad.csv";
+  std::ofstream(good) << "label,start_s,end_s,zone\nradio,1,2.5,gps\nobstacle,3,,\n";
+  std::ofstream(bad) << "label,start_s,end_s,zone\nradio,1,2.5,gps\nlate,5,2,\n";
+
+  RunOptions o;
+  ASSERT_TRUE(parse({{"tasks", good}}, &o).ok());
+  EXPECT_EQ(o.tasks_file, good);
+  EXPECT_TRUE(o.tasks.empty());  // parsing reads no file
+  ASSERT_TRUE(load_run_tasks(&o).ok());
+  ASSERT_EQ(o.tasks.size(), 2u);
+  EXPECT_EQ(o.tasks[0].label, "radio");
+  EXPECT_DOUBLE_EQ(o.tasks[0].end_s, 2.5);
+  EXPECT_TRUE(o.tasks[1].instantaneous());
+
+  ASSERT_TRUE(parse({{"tasks", bad}}, &o).ok());
+  Status s = load_run_tasks(&o);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message().rfind(bad + ":3: ", 0), 0u) << s.message();
+
+  ASSERT_TRUE(parse({{"tasks", dir + "/none.csv"}}, &o).ok());
+  s = load_run_tasks(&o);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find(dir + "/none.csv"), std::string::npos) << s.message();
+
+  EXPECT_FALSE(parse({{"tasks", ""}}, &o).ok());
+  ASSERT_TRUE(parse({}, &o).ok());
+  EXPECT_TRUE(load_run_tasks(&o).ok());  // no --tasks: nothing to read
+  std::filesystem::remove_all(dir);
 }
 
 TEST(RunOptions, WorseExit) {

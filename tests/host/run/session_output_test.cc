@@ -81,7 +81,7 @@ TEST(SessionOutput, RowsAndCounters) {
   std::ifstream in(out.poses_path());
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, kPosesHeader);
+  EXPECT_EQ(header, std::string(kPosesHeader) + "," + kPosesExtraHeader);
 }
 
 TEST(SessionOutput, NoInitMeansNoRate) {

@@ -1,0 +1,35 @@
+// GazeOptions::Check.
+#include "engine/gaze/gaze_options.h"
+
+#include <cmath>
+
+namespace gazeflow {
+
+Status GazeOptions::Check() const {
+  if (!enabled) return Status::Ok();
+  if (eye_sizes.empty() || eye_sizes.size() > 4)
+    return Status::Error("gaze: eye_sizes needs 1 to 4 sizes");
+  for (size_t i = 0; i < eye_sizes.size(); ++i)
+    if (eye_sizes[i] < 5 || eye_sizes[i] % 2 == 0 || (i && eye_sizes[i] <= eye_sizes[i - 1]))
+      return Status::Error("gaze: eye_sizes must be odd, >= 5 and ascending");
+  if (!(eye_threshold > -1 && eye_threshold < 1))
+    return Status::Error("gaze: eye_threshold must lie in (-1, 1)");
+  if (!(window_width > 0 && window_height > 0 && pupil_fraction > 0 && pupil_fraction <= 1 &&
+        glint > 0 && max_pupil_offset > 0) ||
+      pupil_passes < 1)
+    return Status::Error("gaze: eye window fractions must be positive, pupil_passes >= 1");
+  if (!(closed_fraction >= 0 && closed_fraction < 1))
+    return Status::Error("gaze: closed_fraction must lie in [0, 1)");
+  if (!(max_eye_angle_deg > 0 && max_eye_angle_deg < 90) || !(consistency_deg > 0))
+    return Status::Error("gaze: max_eye_angle_deg and consistency_deg out of range");
+  if (!(max_view_angle_deg > 0 && max_view_angle_deg < 90) || !(head_only_yaw_deg >= 0) || !(max_hold_s >= 0) ||
+      !(head_zone_max_deg > 0))
+    return Status::Error("gaze: view and head-only angles out of range");
+  for (const Zone& z : zones)
+    if (z.name.empty() || !(z.radius_deg > 0) || !std::isfinite(z.center[0]) ||
+        !std::isfinite(z.center[1]) || !std::isfinite(z.center[2]))
+      return Status::Error("gaze: zone '" + z.name + "' needs a name, a finite centre and a radius > 0");
+  return ocular.Check();
+}
+
+}  // namespace gazeflow
