@@ -13,7 +13,7 @@ namespace gazeflow {
 
 Status fit_pupil_in_image(const cv::Mat& gray, cv::Point2d centre, double ap,
                           const GazeOptions& o, int passes, ProjectionKernel& kernel, bool* ok,
-                          cv::Point2d* pupil, double* sigma_v) {
+                          cv::Point2d* pupil) {
   *ok = false;
   const cv::Size size(std::max(5, cvRound(o.window_width * ap)),
                       std::max(5, cvRound(o.window_height * ap)));
@@ -31,7 +31,6 @@ Status fit_pupil_in_image(const cv::Mat& gray, cv::Point2d centre, double ap,
     if (!f.ok) return Status::Ok();
     centre = f.centre;
     *pupil = f.centre;
-    *sigma_v = f.sigma_v;
     *ok = true;
   }
   return Status::Ok();
@@ -93,13 +92,12 @@ Status EyeLocator::locate(const cv::Mat& gray, const cv::Rect& face_in, Projecti
                           options_.window_height / (wide.window_width * wide.window_height);
     bool ok;
     cv::Point2d p;
-    double sv;
-    if (Status st = fit_pupil_in_image(gray, box_centre, aperture, wide, 1, kernel, &ok, &p, &sv);
+    if (Status st = fit_pupil_in_image(gray, box_centre, aperture, wide, 1, kernel, &ok, &p);
         !st.ok())
       return st;
     if (!ok) continue;
     if (Status st = fit_pupil_in_image(gray, p, aperture, options_, options_.pupil_passes + 1,
-                                       kernel, &ok, &e.pupil, &e.sigma_v_px);
+                                       kernel, &ok, &e.pupil);
         !st.ok())
       return st;
     if (!ok) continue;

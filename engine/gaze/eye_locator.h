@@ -25,7 +25,6 @@ struct EyeFeatures2d {
   bool corners = false;        // both corners found
   cv::Point2d inner{0, 0}, outer{0, 0};
   double aperture_px = 0;      // corner to corner (estimated from the eye box without corners)
-  double sigma_v_px = 0;       // pupil height (row spread) at creation: openness reference
 };
 
 // Fits the pupil of an eye of aperture `aperture_px` with `passes` windows of
@@ -33,7 +32,7 @@ struct EyeFeatures2d {
 // projections. ok = false when the fit fails.
 Status fit_pupil_in_image(const cv::Mat& gray, cv::Point2d centre, double aperture_px,
                           const GazeOptions& options, int passes, ProjectionKernel& kernel,
-                          bool* ok, cv::Point2d* pupil, double* sigma_v_px);
+                          bool* ok, cv::Point2d* pupil);
 
 class EyeLocator {
  public:

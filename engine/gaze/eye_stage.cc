@@ -120,9 +120,8 @@ Status EyeStage::init(const StereoFrame& frame, FaceModel* model, NccKernel& ncc
       const int c = static_cast<int>(cam);
       bool ok;
       cv::Point2d p;
-      double sv;
       if (Status s = fit_pupil_in_image(*images[c], px[c], aperture_px(e, cam, X.X), options_,
-                                        options_.pupil_passes + 2, projections, &ok, &p, &sv);
+                                        options_.pupil_passes + 2, projections, &ok, &p);
           !s.ok())
         return s;
       if (ok) px[c] = p;
@@ -202,7 +201,6 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
     Camera cam;
     cv::Point2d model_px;  // the pupil at rest, projected at this pose (x_e,0 across pose)
     double ap_px;
-    double z;              // eye depth in this camera (eq. 6.8)
     bool ncc_ok;
     cv::Point2d centre;
     bool fit_ok = false;
@@ -214,7 +212,7 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
     const Eye& e = eye_[slots[i].eye];
     const Camera cam = slots[i].camera;
     const cv::Vec3d X = pose.apply(e.pupil);
-    Obs o{slots[i].eye, cam, {}, aperture_px(e, cam, X), to_camera_frame(rig_, cam, X)[2], false, {}};
+    Obs o{slots[i].eye, cam, {}, aperture_px(e, cam, X), false, {}};
     if (!sees(cam, X, pose.R * v0_) || !project(rig_, cam, X, &o.model_px)) continue;
     const NccResult& res = results[i];
     const double mean_score = res.n_sizes ? res.score / res.n_sizes : 0;
