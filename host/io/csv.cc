@@ -33,7 +33,9 @@ std::optional<double> parse(const std::string& f) {
   if (f.empty()) return std::nullopt;
   char* end = nullptr;
   double v = std::strtod(f.c_str(), &end);
-  if (*end) return std::nullopt;
+  // Finite values only: "nan", "inf" and out-of-range literals such as 1e999 (which strtod
+  // turns into inf) are not measurements.
+  if (*end || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 

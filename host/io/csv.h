@@ -10,7 +10,8 @@ namespace gazeflow::csv {
 std::vector<std::string> split(const std::string& line);
 // Shortest decimal form that round-trips at `digits` significant digits ("" for NaN).
 std::string num(double v, int digits = 10);
-// Parses a number; nullopt for an empty or malformed field.
+// Parses a finite number; nullopt for an empty or malformed field, NaN, inf or a literal out
+// of double range (1e999).
 std::optional<double> parse(const std::string& field);
 
 }  // namespace gazeflow::csv

@@ -1,6 +1,8 @@
 // Reads and writes rig.yml; every key of FORMATS.md is required on read.
 #include "host/io/rig_yaml.h"
 
+#include <cmath>
+
 #include <opencv2/core/persistence.hpp>
 
 #include "host/io/atomic_file.h"
@@ -64,7 +66,40 @@ Status load_rig(const std::string& path, StereoRig* rig) {
   cv::Matx<double, 3, 1> T;
   if (!(s = read_matrix(fs, path, "T", &T))) return s;
   r.T = cv::Vec3d(T(0), T(1), T(2));
+  if (!(s = check_rig(r, path))) return s;
   *rig = r;
+  return Status::Ok();
+}
+
+Status check_rig(const StereoRig& r, const std::string& path) {
+  auto finite = [](const auto& m) {
+    for (int i = 0; i < m.rows * m.cols; ++i)
+      if (!std::isfinite(m.val[i])) return false;
+    return true;
+  };
+  for (const auto& [name, cam] : {std::pair<const char*, const CameraIntrinsics*>{"right", &r.right},
+                                  {"left", &r.left}}) {
+    const cv::Matx33d& K = cam->K;
+    const std::string key = std::string("K_") + name;
+    if (!finite(K)) return Status::Error(path + ": key '" + key + "' has a non-finite value");
+    if (!(K(0, 0) > 0) || !(K(1, 1) > 0))
+      return Status::Error(path + ": key '" + key + "': focal lengths must be positive");
+    if (K(1, 0) != 0 || K(2, 0) != 0 || K(2, 1) != 0 || K(2, 2) != 1)
+      return Status::Error(path + ": key '" + key + "' must be [fx s cx; 0 fy cy; 0 0 1]");
+    if (!finite(cam->D))
+      return Status::Error(path + ": key 'D_" + name + "' has a non-finite value");
+  }
+  if (!finite(r.R)) return Status::Error(path + ": key 'R' has a non-finite value");
+  // A proper rotation: orthonormal with determinant +1 (calibration output to ~1e-6).
+  if (cv::norm(r.R.t() * r.R - cv::Matx33d::eye()) > 1e-3 || cv::determinant(r.R) < 0.999)
+    return Status::Error(path + ": key 'R' is not a rotation matrix");
+  if (!std::isfinite(r.T[0]) || !std::isfinite(r.T[1]) || !std::isfinite(r.T[2]))
+    return Status::Error(path + ": key 'T' has a non-finite value");
+  // Stereo rigs for a driver's face: a few cm (a single housing) to about a metre.
+  const double baseline = cv::norm(r.T);
+  if (baseline < 10 || baseline > 2000)
+    return Status::Error(path + ": key 'T': baseline " + std::to_string(baseline) +
+                         " mm is implausible (expected 10-2000 mm)");
   return Status::Ok();
 }
 

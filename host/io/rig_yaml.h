@@ -7,7 +7,11 @@
 
 namespace gazeflow {
 
+// Loads and checks (check_rig) a rig.
 Status load_rig(const std::string& path, StereoRig* rig);
+// Finite values, positive focal lengths, K's form, a proper rotation R and a plausible
+// baseline; the error names `path` and the key.
+Status check_rig(const StereoRig& rig, const std::string& path);
 Status save_rig(const std::string& path, const StereoRig& rig);  // atomic
 
 }  // namespace gazeflow
