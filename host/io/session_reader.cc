@@ -2,6 +2,7 @@
 #include "host/io/session_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include <opencv2/imgcodecs.hpp>
@@ -26,6 +27,39 @@ std::vector<std::string> list_images(const fs::path& dir) {
   }
   std::sort(files.begin(), files.end());
   return files;
+}
+
+// A frame's number: the last run of digits in its file name's stem; -1 when there is none.
+long frame_number(const std::string& path) {
+  const std::string stem = fs::path(path).stem().string();
+  size_t end = stem.size();
+  while (end > 0 && !std::isdigit(static_cast<unsigned char>(stem[end - 1]))) --end;
+  size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
+  if (begin == end || end - begin > 9) return -1;
+  return std::stol(stem.substr(begin, end - begin));
+}
+
+// Numbers the files of a folder and orders them by number; a name without a number, or two
+// files with one number, is an error.
+Status number_frames(const fs::path& dir, std::vector<std::string>* files, std::vector<int>* numbers) {
+  std::vector<std::pair<long, std::string>> n;
+  for (const std::string& f : *files) {
+    const long k = frame_number(f);
+    if (k < 0) return Status::Error(f + ": no frame number in the file name (expected e.g. 000031.png)");
+    n.emplace_back(k, f);
+  }
+  std::sort(n.begin(), n.end());
+  files->clear();
+  numbers->clear();
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (i && n[i].first == n[i - 1].first)
+      return Status::Error(dir.string() + ": " + n[i - 1].second + " and " + n[i].second +
+                           " are both frame " + std::to_string(n[i].first));
+    files->push_back(n[i].second);
+    numbers->push_back(static_cast<int>(n[i].first));
+  }
+  return Status::Ok();
 }
 
 // left.<ext> / right.<ext>: the first regular file with that stem.
@@ -59,9 +93,30 @@ Status SessionReader::open(const std::string& session_dir) {
     right_files_ = list_images(rdir);
     left_files_ = list_images(ldir);
     if (right_files_.empty()) return Status::Error(rdir.string() + ": no image frames");
-    if (right_files_.size() != left_files_.size())
-      return Status::Error(session_dir + ": right/ has " + std::to_string(right_files_.size()) +
-                           " frames but left/ has " + std::to_string(left_files_.size()));
+    std::vector<int> left_numbers;
+    if (Status s = number_frames(rdir, &right_files_, &numbers_); !s.ok()) return s;
+    if (Status s = number_frames(ldir, &left_files_, &left_numbers); !s.ok()) return s;
+    // Frame numbers are what the outputs and the truth are matched by: a frame missing in
+    // one camera, or in both, must not shift the frames after it.
+    for (size_t i = 0; i < numbers_.size() || i < left_numbers.size(); ++i) {
+      if (i >= left_numbers.size() || i >= numbers_.size() || numbers_[i] != left_numbers[i]) {
+        const bool in_right = i < numbers_.size() &&
+                              (i >= left_numbers.size() || numbers_[i] < left_numbers[i]);
+        const int k = in_right ? numbers_[i] : left_numbers[i];
+        return Status::Error(session_dir + ": frame " + std::to_string(k) + " is in " +
+                             (in_right ? "right/" : "left/") + " but not in " +
+                             (in_right ? "left/" : "right/"));
+      }
+      if (i && numbers_[i] != numbers_[i - 1] + 1)
+        return Status::Error(session_dir +
+                             (numbers_[i] - 1 > numbers_[i - 1] + 1
+                                  ? ": frames " + std::to_string(numbers_[i - 1] + 1) + "-" +
+                                        std::to_string(numbers_[i] - 1) + " are"
+                                  : ": frame " + std::to_string(numbers_[i - 1] + 1) + " is") +
+                             " missing (" + fs::path(right_files_[i - 1]).filename().string() +
+                             " is followed by " + fs::path(right_files_[i]).filename().string() +
+                             ")");
+    }
     frames_ = static_cast<int>(right_files_.size());
     cv::Mat first;
     if (Status s = read_image(right_files_.front(), &first); !s.ok()) return s;
@@ -93,8 +148,8 @@ Status SessionReader::read_image(const std::string& path, cv::Mat* grey) const {
 bool SessionReader::next(StereoFrame* f, Status* status) {
   *status = Status::Ok();
   if (frames_ >= 0 && next_ >= frames_) return false;
-  f->index = next_;
-  f->time_s = next_ / rig_.fps;
+  f->index = video_ ? next_ : numbers_[next_];
+  f->time_s = f->index / rig_.fps;
   if (!video_) {
     if (!(*status = read_image(right_files_[next_], &f->right)).ok()) return false;
     if (!(*status = read_image(left_files_[next_], &f->left)).ok()) return false;

@@ -1,5 +1,6 @@
 // Reads a FORMATS.md session directory: rig.yml plus left/right frames, either as numbered
-// PNG folders or as two cv::VideoCapture-readable videos. Frames come out grey, in order.
+// PNG folders or as two cv::VideoCapture-readable videos. Frames come out grey, in order;
+// a folder frame's number is the one in its file name (000031.png is frame 31).
 #pragma once
 #include <memory>
 #include <string>
@@ -14,8 +15,8 @@ namespace gazeflow {
 
 class SessionReader {
  public:
-  // Validates rig.yml and both frame sources (same frame count for folders, sizes equal to
-  // the rig's). Errors name the file and the problem.
+  // Validates rig.yml and both frame sources (the same frame numbers in both folders, no gap
+  // in them, sizes equal to the rig's). Errors name the file and the problem.
   Status open(const std::string& session_dir);
 
   const StereoRig& rig() const { return rig_; }
@@ -34,6 +35,7 @@ class SessionReader {
   StereoRig rig_;
   bool video_ = false;
   std::vector<std::string> right_files_, left_files_;
+  std::vector<int> numbers_;  // frame number of each folder frame
   cv::VideoCapture right_cap_, left_cap_;
   int frames_ = 0;
   int next_ = 0;
