@@ -103,8 +103,13 @@ Status SessionReader::open(const std::string& session_dir) {
         const bool in_right = i < numbers_.size() &&
                               (i >= left_numbers.size() || numbers_[i] < left_numbers[i]);
         const int k = in_right ? numbers_[i] : left_numbers[i];
-        return Status::Error(session_dir + ": frame " + std::to_string(k) + " is in " +
-                             (in_right ? "right/" : "left/") + " but not in " +
+        const std::string counts =
+            numbers_.size() == left_numbers.size()
+                ? std::string()
+                : "right/ has " + std::to_string(numbers_.size()) + " frames but left/ has " +
+                      std::to_string(left_numbers.size()) + "; ";
+        return Status::Error(session_dir + ": " + counts + "frame " + std::to_string(k) +
+                             " is in " + (in_right ? "right/" : "left/") + " but not in " +
                              (in_right ? "left/" : "right/"));
       }
       if (i && numbers_[i] != numbers_[i - 1] + 1)
