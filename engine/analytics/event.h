@@ -30,6 +30,10 @@ inline constexpr const char* kLongDistraction = "long_distraction";
 inline constexpr const char* kVisualTimeSharing = "visual_time_sharing";
 inline constexpr const char* kPrcLow = "prc_low";
 inline constexpr const char* kPrcHigh = "prc_high";
+// Every kind, in the order events completed at one sample are reported.
+inline constexpr const char* kAll[] = {kBlink,           kEyesClosed,        kOffRoadGlance,
+                                       kLongDistraction, kVisualTimeSharing, kPrcLow,
+                                       kPrcHigh};
 }  // namespace event_kind
 
 inline constexpr const char* kEventsCsvHeader =

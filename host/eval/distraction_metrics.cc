@@ -1,6 +1,8 @@
 // Offline analytics on both sides and event matching by kind.
 #include "host/eval/distraction_metrics.h"
 
+#include <string_view>
+
 #include <algorithm>
 #include <iterator>
 
@@ -58,11 +60,10 @@ Status distraction_scores(const std::vector<GazeSample>& truth,
   d.eyes_off_road_s_diff = es.eyes_off_road_s - ts.eyes_off_road_s;
   d.blinks_truth = ts.blinks;
   d.blinks_estimate = es.blinks;
-  for (const char* kind : {event_kind::kEyesClosed, event_kind::kOffRoadGlance,
-                           event_kind::kLongDistraction, event_kind::kVisualTimeSharing,
-                           event_kind::kPrcLow, event_kind::kPrcHigh})
-    d.events.push_back(match_events(kind, truth_events, est_events,
-                                    options.event_match_tolerance_s));
+  for (const char* kind : event_kind::kAll)
+    if (std::string_view(kind) != event_kind::kBlink)  // BlinkEval scores blinks
+        d.events.push_back(match_events(kind, truth_events, est_events,
+                                      options.event_match_tolerance_s));
   *out = std::move(d);
   return Status::Ok();
 }

@@ -26,10 +26,7 @@ void write_zones(json::JsonWriter& w, const std::vector<ZoneStats>& zones) {
 // Every kind appears, zero when none completed, so readers need not guess what is missing.
 void write_event_counts(json::JsonWriter& w, const std::map<std::string, int>& counts) {
   std::map<std::string, int> all = counts;
-  for (const char* k : {event_kind::kBlink, event_kind::kEyesClosed, event_kind::kOffRoadGlance,
-                        event_kind::kLongDistraction, event_kind::kVisualTimeSharing,
-                        event_kind::kPrcLow, event_kind::kPrcHigh})
-    all.emplace(k, 0);
+  for (const char* k : event_kind::kAll) all.emplace(k, 0);
   w.key("event_counts").begin_object();
   for (const auto& [kind, n] : all) w.key(kind).value(n);
   w.end_object();
