@@ -2,7 +2,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <string>
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "host/cli/command.h"
 
@@ -24,11 +28,27 @@ void usage(FILE* out) {
                "usage: gazeflow <command> [options]   (gazeflow <command> --help for more)\n\n"
                "commands:\n");
   for (const auto& c : cmds) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(out,
+               "\nevery command also takes --verbose: OpenCV's own log lines on stderr (silent\n"
+               "otherwise, so that an error is one line of gazeflow's)\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --verbose (anywhere) lets OpenCV log; it is taken out before the command parses argv.
+  bool verbose = false;
+  int kept = 0;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0 && std::strcmp(argv[i], "--verbose") == 0) {
+      verbose = true;
+      continue;
+    }
+    argv[kept++] = argv[i];
+  }
+  argc = kept;
+  argv[argc] = nullptr;
+  if (!verbose) cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   if (argc < 2) {
     usage(stderr);
     return 2;
@@ -42,8 +62,19 @@ int main(int argc, char** argv) {
     std::printf("gazeflow 0.1.0\n");
     return 0;
   }
-  for (const auto& c : gazeflow::cli::commands())
-    if (name == c.name) return c.run(argc - 1, argv + 1);
+  for (const auto& c : gazeflow::cli::commands()) {
+    if (name != c.name) continue;
+    // Errors travel as Status values; an exception from a library that escapes anyway is
+    // still one line and exit 1, never an abort with a backtrace.
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const cv::Exception& e) {
+      std::fprintf(stderr, "gazeflow %s: OpenCV error: %s\n", c.name, e.err.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "gazeflow %s: %s\n", c.name, e.what());
+    }
+    return 1;
+  }
   std::fprintf(stderr, "gazeflow: unknown command '%s' (see gazeflow --help)\n", name.c_str());
   return 2;
 }

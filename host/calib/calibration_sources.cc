@@ -10,6 +10,8 @@
 #include <opencv2/videoio.hpp>
 #include <opencv2/videoio/registry.hpp>
 
+#include "host/io/grey_image.h"
+
 namespace gazeflow {
 namespace {
 
@@ -47,8 +49,9 @@ Status add_image_pairs(const std::string& left_glob, const std::string& right_gl
     return Status::Error(left_glob + " matches " + std::to_string(left.size()) + " files but " +
                          right_glob + " matches " + std::to_string(right.size()));
   for (size_t i = 0; i < left.size(); ++i) {
-    const cv::Mat l = cv::imread(left[i], cv::IMREAD_GRAYSCALE);
-    const cv::Mat r = cv::imread(right[i], cv::IMREAD_GRAYSCALE);
+    cv::Mat l, r;
+    if (!(s = read_grey_image(left[i], &l))) return s;
+    if (!(s = read_grey_image(right[i], &r))) return s;
     if (!(s = obs->add(left[i], l, right[i], r))) return s;
   }
   return Status::Ok();

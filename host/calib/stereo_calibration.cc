@@ -45,9 +45,10 @@ cv::Matx<double, R, C> to_matx(const cv::Mat& m) {
 Status StereoCalibrationOptions::Check() const {
   if (board.width < 2 || board.height < 2)
     return Status::Error("board must have at least 2x2 inner corners");
-  if (!(square_mm > 0)) return Status::Error("square size must be > 0 mm");
+  if (!(square_mm > 0) || !std::isfinite(square_mm))
+    return Status::Error("--square must be a finite size > 0 mm");
   if (every < 1) return Status::Error("--every must be >= 1");
-  if (!(fps >= 0)) return Status::Error("fps must be >= 0");
+  if (!(fps >= 0) || !std::isfinite(fps)) return Status::Error("--fps must be a finite rate >= 0");
   return Status::Ok();
 }
 

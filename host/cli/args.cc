@@ -1,6 +1,9 @@
 // Strict option parsing for gazeflow subcommands.
 #include "host/cli/args.h"
 
+#include <cerrno>
+#include <climits>
+#include <cmath>
 #include <cstdlib>
 
 namespace gazeflow::cli {
@@ -67,8 +70,13 @@ bool Args::get_int(const std::string& key, int* out) {
   auto v = get(key);
   if (!v) return true;
   char* end = nullptr;
+  errno = 0;
   long x = std::strtol(v->c_str(), &end, 10);
   if (v->empty() || *end) { error_ = "--" + key + ": not an integer: '" + *v + "'"; return false; }
+  if (errno == ERANGE || x < INT_MIN || x > INT_MAX) {
+    error_ = "--" + key + ": out of range: '" + *v + "'";
+    return false;
+  }
   *out = static_cast<int>(x);
   return true;
 }
@@ -79,6 +87,7 @@ bool Args::get_double(const std::string& key, double* out) {
   char* end = nullptr;
   double x = std::strtod(v->c_str(), &end);
   if (v->empty() || *end) { error_ = "--" + key + ": not a number: '" + *v + "'"; return false; }
+  if (!std::isfinite(x)) { error_ = "--" + key + ": not a finite number: '" + *v + "'"; return false; }
   *out = x;
   return true;
 }

@@ -7,6 +7,7 @@
 #include "host/cli/args.h"
 #include "host/cli/command.h"
 #include "host/run/output_names.h"
+#include "host/run/interrupt.h"
 #include "host/run/session_runner.h"
 
 namespace gazeflow::cli {
@@ -39,9 +40,13 @@ const char* const kUsage =
     "                         for the per-task statistics; a bad file is an error (exit 1)\n"
     "  --ba on|off            bundle adjustment of the model off the frame path (§5.4.2,\n"
     "                         default on)\n"
+    "  --allow-gaps           frames missing in the session's folders (in one camera or\n"
+    "                         both) get rows with success 0 instead of being an error\n"
+    "  --verbose              let OpenCV and the image codecs log to stderr\n"
     "\n"
     "exit codes: the worst over the sessions, bad input (1) > no face (3) > ok (0); 2 for\n"
-    "a usage error. Per session as for `gazeflow run`:\n"
+    "a usage error; 130 / 143 when stopped by SIGINT / SIGTERM (every running session writes\n"
+    "its summary, marked interrupted). Per session as for `gazeflow run`:\n"
     "  0  ok\n"
     "  1  bad input: unreadable session, bad rig.yml, frame read error, unwritable output\n"
     "  2  usage error\n"
@@ -50,7 +55,8 @@ const char* const kUsage =
 int run_batch(int argc, char** argv) {
   std::set<std::string> names{"o", "out", "j"};
   for (const auto& n : run_option_names()) names.insert(n);
-  Args args(names, {});
+  std::set<std::string> flags(run_flag_names().begin(), run_flag_names().end());
+  Args args(names, flags);
   if (!args.parse(argc, argv)) {
     std::fprintf(stderr, "gazeflow batch: %s (see --help)\n", args.error().c_str());
     return kExitUsage;
@@ -89,6 +95,7 @@ int run_batch(int argc, char** argv) {
   for (size_t i = 0; i < sessions.size(); ++i)
     jobs.push_back({sessions[i], *root + "/" + out_names[i]});
 
+  install_interrupt_handlers();
   ProgressLine progress(stderr, ProgressLine::stderr_is_tty());
   std::vector<SessionReport> reports;
   BatchStats batch;

@@ -42,8 +42,10 @@ int run_calibrate(int argc, char** argv) {
   input.right_video = args.get_or("right-video", "");
   const std::string out = args.get_or("o", args.get_or("output", ""));
   if (out.empty()) return fail("missing -o rig.yml", 2);
-  if (!args.has("board") || !parse_board_size(*args.get("board"), &options.board))
-    return fail("--board COLSxROWS (inner corners, e.g. 9x6) is required", 2);
+  if (!args.has("board")) return fail("--board COLSxROWS (inner corners, e.g. 9x6) is required", 2);
+  if (!parse_board_size(*args.get("board"), &options.board))
+    return fail("--board must be COLSxROWS inner corners, each 2 to 1000 (e.g. 9x6; got '" +
+                    *args.get("board") + "')", 2);
   if (!args.has("square")) return fail("--square MM is required", 2);
   if (!args.get_double("square", &options.square_mm) || !args.get_int("every", &options.every) ||
       !args.get_double("fps", &options.fps))

@@ -5,6 +5,7 @@
 
 #include "host/cli/args.h"
 #include "host/cli/command.h"
+#include "host/run/interrupt.h"
 #include "host/run/session_runner.h"
 
 namespace gazeflow::cli {
@@ -37,18 +38,28 @@ const char* const kUsage =
     "                         for the per-task statistics; a bad file is an error (exit 1)\n"
     "  --ba on|off            bundle adjustment of the model off the frame path (§5.4.2,\n"
     "                         default on)\n"
+    "  --allow-gaps           frames missing in the session's folders (in one camera or\n"
+    "                         both) get rows with success 0 instead of being an error\n"
+    "  --verbose              let OpenCV and the image codecs log to stderr\n"
     "\n"
     "exit codes:\n"
     "  0  ok\n"
     "  1  bad input: unreadable session, bad rig.yml, frame read error, unwritable output\n"
     "     (one-line error naming the file; rows already written are kept)\n"
     "  2  usage error\n"
-    "  3  the session ended without ever finding a face (summary.json has init_frame -1)\n";
+    "  3  the session ended without ever finding a face (summary.json has init_frame -1)\n"
+    "  130, 143  stopped by SIGINT / SIGTERM: the frames in flight finish, summary.json says\n"
+    "     \"interrupted\" (a second signal stops at once)\n"
+    "\n"
+    "OUT is written as a transaction (docs/guarantees.md): an earlier run's outputs are removed\n"
+    "first, rows are written whole, and summary.json comes last; `gazeflow eval` refuses an\n"
+    "OUT without a complete summary.\n";
 
 int run_run(int argc, char** argv) {
   std::set<std::string> names{"o", "out"};
   for (const auto& n : run_option_names()) names.insert(n);
-  Args args(names, {});
+  std::set<std::string> flags(run_flag_names().begin(), run_flag_names().end());
+  Args args(names, flags);
   if (!args.parse(argc, argv)) {
     std::fprintf(stderr, "gazeflow run: %s (see --help)\n", args.error().c_str());
     return kExitUsage;
@@ -81,6 +92,7 @@ int run_run(int argc, char** argv) {
   }
   std::fprintf(stderr, "gazeflow: %s\n", kernels.log.c_str());
 
+  install_interrupt_handlers();
   ProgressLine progress(stderr, ProgressLine::stderr_is_tty());
   std::vector<SessionReport> reports;
   const Status s = run_sessions({{args.positional()[0], *out}}, options, kernels, &progress,

@@ -11,6 +11,7 @@
 #include "host/eval/event_metrics.h"
 #include "host/eval/gaze_metrics.h"
 #include "host/eval/rotation_metrics.h"
+#include "host/eval/run_output_check.h"
 #include "host/eval/translation_metrics.h"
 #include "host/eval/zone_metrics.h"
 #include "host/io/atomic_file.h"
@@ -193,22 +194,6 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
   return Status::Ok();
 }
 
-Status read_init_frame(const std::string& summary_path, int* init_frame) {
-  json::Value doc;
-  Status s = json::parse_file(summary_path, &doc);
-  if (!s) return s;
-  const json::Value* v = doc.find("init_frame");
-  if (!v) return Status::Error(summary_path + ": missing key 'init_frame'");
-  if (v->is_null()) {
-    *init_frame = -1;
-    return Status::Ok();
-  }
-  if (!v->is_number() || v->number != std::floor(v->number) || std::fabs(v->number) > 1e9)
-    return Status::Error(summary_path + ": key 'init_frame' must be an integer or null");
-  *init_frame = v->number < 0 ? -1 : static_cast<int>(v->number);
-  return Status::Ok();
-}
-
 Status evaluate(const std::string& session_dir, const std::string& out_dir, EvalReport* report,
                 const EvalOptions& options) {
   EvalSources src;
@@ -217,12 +202,14 @@ Status evaluate(const std::string& session_dir, const std::string& out_dir, Eval
   src.summary = out_dir + "/summary.json";
   std::vector<TruthRow> truth;
   std::vector<PoseRow> poses;
-  int init_frame = -1;
+  RunOutputInfo run;
   Status s;
+  // The summary first: an incomplete or stale OUT is refused before its rows are read.
+  if (!(s = check_run_summary(session_dir, out_dir, &run))) return s;
   if (!(s = read_truth_csv(src.truth, &truth))) return s;
   if (!(s = read_poses_csv(src.poses, &poses))) return s;
-  if (!(s = read_init_frame(src.summary, &init_frame))) return s;
-  if (!(s = evaluate_rows(truth, poses, init_frame, options, report, src))) return s;
+  if (!(s = check_pose_rows(out_dir, run, poses.size()))) return s;
+  if (!(s = evaluate_rows(truth, poses, run.init_frame, options, report, src))) return s;
   return write_file_atomic(out_dir + "/eval.json", eval_report_json(*report));
 }
 

@@ -24,12 +24,9 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
                      int init_frame, const EvalOptions& options, EvalReport* report,
                      const EvalSources& sources = {});
 
-// Reads init_frame from a summary.json document ("init_frame": integer, or null / negative
-// when the pipeline never created a model -> -1).
-Status read_init_frame(const std::string& summary_path, int* init_frame);
-
-// Reads SESSION/truth.csv, OUT/poses.csv and OUT/summary.json, scores them and writes
-// OUT/eval.json atomically. Errors name the file and the problem; scores never fail.
+// Checks OUT (check_run_summary: complete, made from SESSION's input, as many rows as
+// frames), reads SESSION/truth.csv and OUT/poses.csv, scores them and writes OUT/eval.json
+// atomically. Errors name the file and the problem; scores never fail.
 Status evaluate(const std::string& session_dir, const std::string& out_dir, EvalReport* report,
                 const EvalOptions& options = {});
 

@@ -1,11 +1,11 @@
 // events.csv (docs/analytics.md, docs/formats.md): completed distraction events, one row each,
-// appended and flushed as they complete so an interrupted run keeps them.
+// appended as whole rows as they complete, so an interrupted run keeps them.
 #pragma once
-#include <fstream>
 #include <string>
 
 #include "base/status.h"
 #include "engine/analytics/event.h"
+#include "host/io/row_file.h"
 
 namespace gazeflow {
 
@@ -14,11 +14,11 @@ class EventsWriter {
   // Creates `path` with its header line, so a session without events still has the file.
   Status open(const std::string& path);
   Status write(const Event& e);
-  const std::string& path() const { return path_; }
+  Status close() { return file_.close(); }
+  const std::string& path() const { return file_.path(); }
 
  private:
-  std::string path_;
-  std::ofstream out_;
+  RowFile file_;  // whole rows only
 };
 
 }  // namespace gazeflow

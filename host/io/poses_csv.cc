@@ -1,6 +1,8 @@
 // poses.csv writer (row by row, flushed) and reader (for the evaluator).
 #include "host/io/poses_csv.h"
 
+#include <fstream>
+
 #include "host/io/csv.h"
 
 namespace gazeflow {
@@ -32,10 +34,16 @@ std::string format_pose_row(const PoseRow& r) {
 Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows) {
   std::ifstream in(path);
   if (!in) return Status::Error(path + ": cannot open");
+  return read_poses_csv(in, path, rows);
+}
+
+Status read_poses_csv(std::istream& in, const std::string& path, std::vector<PoseRow>* rows) {
   std::string line;
   if (!std::getline(in, line)) return Status::Error(path + ": empty file");
   const auto header = csv::split(line);
   const auto expected = csv::split(kPosesHeader);
+  auto names = expected;  // every column's name, the appended ones included
+  for (const auto& n : csv::split(kPosesExtraHeader)) names.push_back(n);
   if (header.size() < expected.size() ||
       !std::equal(expected.begin(), expected.end(), header.begin()))
     return Status::Error(path + ": header must start with '" + kPosesHeader + "'");
@@ -50,7 +58,7 @@ Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows) {
       return Status::Error(where + "expected " + std::to_string(expected.size()) + " columns");
     auto req = [&](int i, double* out) -> Status {
       auto x = csv::parse(f[i]);
-      if (!x) return Status::Error(where + "bad number in column '" + expected[i] + "'");
+      if (!x) return Status::Error(where + "bad number in column '" + names[i] + "'");
       *out = *x;
       return Status::Ok();
     };
@@ -61,8 +69,14 @@ Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows) {
     PoseRow r;
     double v;
     Status s;
-    if (!(s = req(0, &v))) return s;
-    r.frame = static_cast<int>(v);
+    // Whole numbers: a huge or fractional one must not be converted to int.
+    auto count = [&](int i, int* out) -> Status {
+      auto x = csv::parse_count(f[i]);
+      if (!x) return Status::Error(where + "column '" + names[i] + "' must be a whole number >= 0");
+      *out = *x;
+      return Status::Ok();
+    };
+    if (!(s = count(0, &r.frame))) return s;
     if (!(s = req(1, &r.time_s))) return s;
     if (!(s = req(2, &v))) return s;
     r.success = v != 0;
@@ -70,10 +84,8 @@ Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows) {
                       &r.tx_mm, &r.ty_mm, &r.tz_mm};
     for (int i = 0; i < 7; ++i)
       if (!(s = opt(3 + i, cols[i]))) return s;
-    if (!(s = req(10, &v))) return s;
-    r.n_features = static_cast<int>(v);
-    if (!(s = req(11, &v))) return s;
-    r.n_inliers = static_cast<int>(v);
+    if (!(s = count(10, &r.n_features))) return s;
+    if (!(s = count(11, &r.n_inliers))) return s;
     if (!(s = opt(12, &r.reproj_px))) return s;
     for (int i = 0; i < 3; ++i)
       if (!(s = opt(13 + i, &r.gaze_o[i]))) return s;
@@ -96,18 +108,9 @@ Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows) {
 }
 
 Status PosesWriter::open(const std::string& path) {
-  path_ = path;
-  out_.open(path, std::ios::trunc);
-  if (!out_) return Status::Error(path + ": cannot open for writing");
-  out_ << kPosesHeader << ',' << kPosesExtraHeader << '\n';
-  out_.flush();
-  return out_ ? Status::Ok() : Status::Error(path + ": write failed");
+  return file_.open(path, std::string(kPosesHeader) + ',' + kPosesExtraHeader);
 }
 
-Status PosesWriter::write(const PoseRow& r) {
-  out_ << format_pose_row(r) << '\n';
-  out_.flush();
-  return out_ ? Status::Ok() : Status::Error(path_ + ": write failed");
-}
+Status PosesWriter::write(const PoseRow& r) { return file_.append(format_pose_row(r)); }
 
 }  // namespace gazeflow

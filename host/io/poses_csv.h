@@ -1,15 +1,17 @@
 // poses.csv (FORMATS.md): one row per frame, written and flushed as frames complete.
 #pragma once
 #include <cmath>
-#include <fstream>
+#include <istream>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "base/status.h"
+#include "host/io/row_file.h"
 
 namespace gazeflow {
 
-inline constexpr double kNoValue = std::nan("");
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();  // clang: std::nan is not constexpr
 
 struct PoseRow {
   int frame = 0;
@@ -37,17 +39,20 @@ extern const char* const kPosesExtraHeader;
 
 std::string format_pose_row(const PoseRow& r);
 Status read_poses_csv(const std::string& path, std::vector<PoseRow>* rows);
+// The same from a stream; `name` stands for the file in the errors.
+Status read_poses_csv(std::istream& in, const std::string& name, std::vector<PoseRow>* rows);
 
-// Appends rows to poses.csv and flushes each, so an interrupted run keeps what it wrote.
+// Appends whole rows to poses.csv (RowFile), so an interrupted run keeps what it wrote and a
+// failed write never leaves half a row.
 class PosesWriter {
  public:
   Status open(const std::string& path);
   Status write(const PoseRow& r);
-  const std::string& path() const { return path_; }
+  Status close() { return file_.close(); }
+  const std::string& path() const { return file_.path(); }
 
  private:
-  std::string path_;
-  std::ofstream out_;
+  RowFile file_;
 };
 
 }  // namespace gazeflow

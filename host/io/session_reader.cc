@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "host/io/grey_image.h"
 #include "host/io/rig_yaml.h"
 
 namespace gazeflow {
@@ -71,16 +72,35 @@ std::string find_video(const fs::path& dir, const std::string& stem) {
   return found.empty() ? "" : found.front();
 }
 
-void to_grey(const cv::Mat& in, cv::Mat* out) {
-  if (in.channels() == 3) cv::cvtColor(in, *out, cv::COLOR_BGR2GRAY);
-  else if (in.channels() == 4) cv::cvtColor(in, *out, cv::COLOR_BGRA2GRAY);
-  else *out = in;
-  if (out->depth() != CV_8U) out->convertTo(*out, CV_8U, out->depth() == CV_16U ? 1.0 / 256 : 1.0);
+
+// --allow-gaps: keeps the frames both folders have; the rest between the first and the last
+// frame are missing.
+int keep_common_frames(std::vector<std::string>* right, std::vector<int>* right_numbers,
+                       std::vector<std::string>* left, const std::vector<int>& left_numbers) {
+  std::vector<std::string> r, l;
+  std::vector<int> n;
+  size_t j = 0;
+  for (size_t i = 0; i < right_numbers->size(); ++i) {
+    while (j < left_numbers.size() && left_numbers[j] < (*right_numbers)[i]) ++j;
+    if (j < left_numbers.size() && left_numbers[j] == (*right_numbers)[i]) {
+      r.push_back((*right)[i]);
+      l.push_back((*left)[j]);
+      n.push_back((*right_numbers)[i]);
+    }
+  }
+  *right = std::move(r);
+  *left = std::move(l);
+  *right_numbers = std::move(n);
+  if (right_numbers->empty()) return 0;
+  return right_numbers->back() - right_numbers->front() + 1 -
+         static_cast<int>(right_numbers->size());
 }
 
 }  // namespace
 
-Status SessionReader::open(const std::string& session_dir) {
+constexpr const char* kGapHint = " (--allow-gaps runs it with rows of success 0 for missing frames)";
+
+Status SessionReader::open(const std::string& session_dir, bool allow_gaps) {
   dir_ = session_dir;
   const fs::path dir(session_dir);
   std::error_code ec;
@@ -96,6 +116,13 @@ Status SessionReader::open(const std::string& session_dir) {
     std::vector<int> left_numbers;
     if (Status s = number_frames(rdir, &right_files_, &numbers_); !s.ok()) return s;
     if (Status s = number_frames(ldir, &left_files_, &left_numbers); !s.ok()) return s;
+    missing_ = 0;
+    if (allow_gaps) {
+      missing_ = keep_common_frames(&right_files_, &numbers_, &left_files_, left_numbers);
+      if (right_files_.empty())
+        return Status::Error(session_dir + ": right/ and left/ have no frame number in common");
+      left_numbers = numbers_;
+    }
     // Frame numbers are what the outputs and the truth are matched by: a frame missing in
     // one camera, or in both, must not shift the frames after it.
     for (size_t i = 0; i < numbers_.size() || i < left_numbers.size(); ++i) {
@@ -110,9 +137,9 @@ Status SessionReader::open(const std::string& session_dir) {
                       std::to_string(left_numbers.size()) + "; ";
         return Status::Error(session_dir + ": " + counts + "frame " + std::to_string(k) +
                              " is in " + (in_right ? "right/" : "left/") + " but not in " +
-                             (in_right ? "left/" : "right/"));
+                             (in_right ? "left/" : "right/") + kGapHint);
       }
-      if (i && numbers_[i] != numbers_[i - 1] + 1)
+      if (!allow_gaps && i && numbers_[i] != numbers_[i - 1] + 1)
         return Status::Error(session_dir +
                              (numbers_[i] - 1 > numbers_[i - 1] + 1
                                   ? ": frames " + std::to_string(numbers_[i - 1] + 1) + "-" +
@@ -120,7 +147,7 @@ Status SessionReader::open(const std::string& session_dir) {
                                   : ": frame " + std::to_string(numbers_[i - 1] + 1) + " is") +
                              " missing (" + fs::path(right_files_[i - 1]).filename().string() +
                              " is followed by " + fs::path(right_files_[i]).filename().string() +
-                             ")");
+                             ")" + kGapHint);
     }
     frames_ = static_cast<int>(right_files_.size());
     cv::Mat first;
@@ -140,9 +167,7 @@ Status SessionReader::open(const std::string& session_dir) {
 }
 
 Status SessionReader::read_image(const std::string& path, cv::Mat* grey) const {
-  cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) return Status::Error(path + ": unreadable image");
-  to_grey(img, grey);
+  if (Status s = read_grey_image(path, grey); !s.ok()) return s;
   if (grey->cols != rig_.image_width || grey->rows != rig_.image_height)
     return Status::Error(path + ": image is " + std::to_string(grey->cols) + "x" +
                          std::to_string(grey->rows) + " but rig.yml says " +

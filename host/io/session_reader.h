@@ -16,14 +16,19 @@ namespace gazeflow {
 class SessionReader {
  public:
   // Validates rig.yml and both frame sources (the same frame numbers in both folders, no gap
-  // in them, sizes equal to the rig's). Errors name the file and the problem.
-  Status open(const std::string& session_dir);
+  // in them, sizes equal to the rig's). Errors name the file and the problem. With
+  // `allow_gaps` a frame missing in one or both folders is skipped instead (the frames read
+  // keep their numbers; missing_frames() counts the skipped ones).
+  Status open(const std::string& session_dir, bool allow_gaps = false);
 
   const StereoRig& rig() const { return rig_; }
   const std::string& dir() const { return dir_; }
   // Frame count (-1 when a video does not report one).
   int frame_count() const { return frames_; }
   bool is_video() const { return video_; }
+  // Frame numbers between the first and the last folder frame that are not read (missing in
+  // one or both cameras; only with allow_gaps).
+  int missing_frames() const { return missing_; }
 
   // Reads the next frame; false at the end. A read error sets `status` and returns false.
   bool next(StereoFrame* frame, Status* status);
@@ -39,6 +44,7 @@ class SessionReader {
   cv::VideoCapture right_cap_, left_cap_;
   int frames_ = 0;
   int next_ = 0;
+  int missing_ = 0;
 };
 
 }  // namespace gazeflow

@@ -1,7 +1,9 @@
 // zones.yml reader/writer (cv::FileStorage YAML) and the default cabin geometry.
 #include "host/io/zones_yaml.h"
 
+#include <cctype>
 #include <cmath>
+#include <set>
 
 #include <opencv2/core/persistence.hpp>
 
@@ -43,17 +45,21 @@ std::vector<Zone> default_cabin_zones() {
   return zones;
 }
 
-Status load_zones(const std::string& path, std::vector<Zone>* zones) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
-      return Status::Error(path + ": cannot open");
-  } catch (const cv::Exception&) {
-    return Status::Error(path + ": not a valid OpenCV YAML file");
-  }
+namespace {
+
+// Zone names end up in poses.csv's zone column and events.csv: no separators or quotes.
+bool valid_zone_name(const std::string& n) {
+  if (n.empty() || n.size() > 64) return false;
+  for (unsigned char c : n)
+    if (!(std::isalnum(c) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
+}
+
+Status parse_zones(const std::string& path, const cv::FileStorage& fs, std::vector<Zone>* zones) {
   const cv::FileNode seq = fs["zones"];
   if (seq.empty() || !seq.isSeq()) return Status::Error(path + ": missing sequence 'zones'");
   std::vector<Zone> out;
+  std::set<std::string> names;
   int index = 0;
   for (auto it = seq.begin(); it != seq.end(); ++it, ++index) {
     const cv::FileNode n = *it;
@@ -63,12 +69,19 @@ Status load_zones(const std::string& path, std::vector<Zone>* zones) {
     if (!n["name"].isString() || n["name"].string().empty())
       return Status::Error(where + "missing 'name'");
     z.name = n["name"].string();
+    if (!valid_zone_name(z.name))
+      return Status::Error(where + "name '" + z.name +
+                           "' must be 1-64 letters, digits, '_', '-' or '.'");
+    if (!names.insert(z.name).second)
+      return Status::Error(where + "name '" + z.name + "' is used twice");
     const cv::FileNode c = n["center"];
     if (!c.isSeq() || c.size() != 3) return Status::Error(where + "'center' must be [x, y, z]");
     for (int k = 0; k < 3; ++k) {
       if (!c[k].isReal() && !c[k].isInt())
         return Status::Error(where + "'center' must hold numbers");
       z.center[k] = c[k].real();
+      if (!std::isfinite(z.center[k]) || std::fabs(z.center[k]) > 1e6)
+        return Status::Error(where + "'center' must be finite, within 1 km (mm)");
     }
     const cv::FileNode r = n["radius_deg"];
     if (!r.isReal() && !r.isInt()) return Status::Error(where + "missing 'radius_deg'");
@@ -77,8 +90,23 @@ Status load_zones(const std::string& path, std::vector<Zone>* zones) {
       return Status::Error(where + "'radius_deg' must be in (0, 180)");
     out.push_back(z);
   }
+  if (out.empty()) return Status::Error(path + ": 'zones' is empty");
   *zones = std::move(out);
   return Status::Ok();
+}
+
+}  // namespace
+
+Status load_zones(const std::string& path, std::vector<Zone>* zones) {
+  // OpenCV's YAML parser reports malformed input by throwing: one line naming the file.
+  try {
+    cv::FileStorage fs;
+    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
+      return Status::Error(path + ": cannot open");
+    return parse_zones(path, fs, zones);
+  } catch (const cv::Exception&) {
+    return Status::Error(path + ": not a valid OpenCV YAML file");
+  }
 }
 
 Status save_zones(const std::string& path, const std::vector<Zone>& zones) {

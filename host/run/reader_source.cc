@@ -3,11 +3,15 @@
 
 #include <algorithm>
 
+#include "host/run/interrupt.h"
+
 namespace gazeflow {
 
 bool ReaderSource::next(StereoFrame* frame, Status* status) {
   *status = Status::Ok();
   if (max_frames_ >= 0 && produced_ >= max_frames_) return false;
+  // SIGINT / SIGTERM: the session ends here; the frames already read still finish.
+  if (interrupt_signal()) return false;
   if (!reader_.next(frame, status)) return false;
   ++produced_;
   return true;

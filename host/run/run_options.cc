@@ -6,6 +6,10 @@
 #include <cstdlib>
 #include <thread>
 
+#include <fstream>
+#include <sstream>
+
+#include "host/io/session_fingerprint.h"
 #include "host/io/tasks_csv.h"
 
 namespace gazeflow {
@@ -36,6 +40,11 @@ const std::vector<std::string>& run_option_names() {
   static const std::vector<std::string> names{"backend",   "pose",      "max-frames", "seed",
                                               "in-flight", "reregister", "extension", "ba",
                                               "gaze",      "tasks"};
+  return names;
+}
+
+const std::vector<std::string>& run_flag_names() {
+  static const std::vector<std::string> names{"allow-gaps"};
   return names;
 }
 
@@ -86,6 +95,7 @@ Status parse_run_options(const std::function<std::optional<std::string>(const st
     if (v->empty()) return Status::Error("--tasks needs a file name");
     o.tasks_file = *v;
   }
+  o.allow_gaps = get("allow-gaps").has_value();
   if (auto v = get("j")) {
     if (!parse_int(*v, 1, 4096, &n))
       return Status::Error("-j must be a positive integer (got '" + *v + "')");
@@ -97,7 +107,14 @@ Status parse_run_options(const std::function<std::optional<std::string>(const st
 
 Status load_run_tasks(RunOptions* o) {
   o->tasks.clear();
-  return o->tasks_file.empty() ? Status::Ok() : read_tasks_csv(o->tasks_file, &o->tasks);
+  o->tasks_hash.clear();
+  if (o->tasks_file.empty()) return Status::Ok();
+  if (Status s = read_tasks_csv(o->tasks_file, &o->tasks); !s.ok()) return s;
+  std::ifstream in(o->tasks_file, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  o->tasks_hash = fnv1a_hex(bytes.str());
+  return Status::Ok();
 }
 
 const char* pose_solver_name(PoseSolver s) { return s == PoseSolver::kPosit ? "posit" : "lm"; }

@@ -32,15 +32,20 @@ struct RunOptions {
   // records the path; load_run_tasks reads it into `tasks`.
   std::string tasks_file;
   std::vector<TaskInterval> tasks;
+  std::string tasks_hash;  // of the file's bytes, for summary.json's "options"
+  // --allow-gaps: frames missing in a session folder become rows with success = 0 instead
+  // of an error (docs/guarantees.md).
+  bool allow_gaps = false;
 
   Status Check() const;
 };
 
-// The option names (without "--") parse_run_options reads.
+// The option names (without "--") parse_run_options reads: with a value, and flags.
 const std::vector<std::string>& run_option_names();
+const std::vector<std::string>& run_flag_names();
 
-// Fills `out` from `get(name)` (the value given for --name, or nullopt); the error names the
-// option and the bad value (a usage error).
+// Fills `out` from `get(name)` (the value given for --name, or nullopt; "" for a flag that
+// is set); the error names the option and the bad value (a usage error).
 Status parse_run_options(const std::function<std::optional<std::string>(const std::string&)>& get,
                          RunOptions* out);
 

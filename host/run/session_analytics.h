@@ -26,6 +26,8 @@ class SessionAnalytics {
   Status add(const FrameResult& r);
   // End of the session: closes what is still open and writes those events. Once only.
   Status finish();
+  // Closes events.csv (after finish()).
+  Status close() { return events_.close(); }
 
   SessionStatistics statistics() const { return monitor_->statistics(); }
   const GazeSummary& gaze() const { return gaze_; }

@@ -1,6 +1,7 @@
-// One session's output directory: poses.csv written row by row as results arrive (flushed, so
-// an interrupted run keeps its rows), with the gaze stage events.csv from the distraction
-// analytics, and the counters summary.json reports.
+// One session's output directory, written as a transaction (docs/guarantees.md): a run marker
+// while the run lasts, the outputs of an earlier run removed at its start, poses.csv and
+// events.csv row by row (whole rows, so an interrupted run keeps what it wrote), and
+// summary.json written last and atomically.
 #pragma once
 #include <memory>
 #include <optional>
@@ -10,8 +11,10 @@
 #include "engine/analytics/analytics_options.h"
 #include "engine/analytics/task_timeline.h"
 #include "engine/pipeline/frame_result.h"
+#include "host/io/output_files.h"
 #include "host/io/poses_csv.h"
 #include "host/run/session_analytics.h"
+#include "host/run/summary.h"
 #include "base/status.h"
 
 namespace gazeflow {
@@ -24,24 +27,39 @@ struct AnalyticsSetup {
 
 class SessionOutput {
  public:
-  // Creates `dir` (mkdir -p) and dir/poses.csv with its header, and with `analytics`
-  // dir/events.csv with its header; errors name the path.
-  Status open(const std::string& dir, const std::optional<AnalyticsSetup>& analytics = {});
+  SessionOutput() = default;
+  ~SessionOutput();
+  SessionOutput(const SessionOutput&) = delete;
+  SessionOutput& operator=(const SessionOutput&) = delete;
+
+  // Creates `dir` (mkdir -p) and takes its run marker (an error while another live run holds
+  // it), removes an earlier run's summary.json, eval.json and events.csv, and creates
+  // poses.csv (and with `analytics` events.csv) with the header. `fps` times the rows of
+  // missing frames. Errors name the path.
+  Status open(const std::string& dir, const std::optional<AnalyticsSetup>& analytics = {},
+              double fps = 30);
   // Appends r's row (and the events it completes). Rows must come in frame order (the
-  // graph's sink guarantees it).
+  // graph's sink guarantees it); frame numbers skipped since the last row (a session read
+  // with --allow-gaps) get rows with success = 0 first.
   Status write(const FrameResult& r);
   // End of the session: the analytics' open glances and events are closed and written.
   Status finish();
+  // Closes the row files, writes summary.json atomically and drops the run marker: from
+  // here on the directory is a complete output. The first error of the row files wins.
+  Status commit(const RunSummary& summary);
+  bool committed() const { return committed_; }  // summary.json was written
 
   const std::string& dir() const { return dir_; }
-  std::string poses_path() const { return dir_ + "/poses.csv"; }
-  std::string summary_path() const { return dir_ + "/summary.json"; }
-  std::string events_path() const { return dir_ + "/events.csv"; }
+  std::string poses_path() const { return dir_ + "/" + output_files::kPoses; }
+  std::string summary_path() const { return dir_ + "/" + output_files::kSummary; }
+  std::string events_path() const { return dir_ + "/" + output_files::kEvents; }
+  std::string marker_path() const { return dir_ + "/" + output_files::kRunMarker; }
   // Null when the output runs no analytics.
   const SessionAnalytics* analytics() const { return analytics_.get(); }
 
   int frames() const { return frames_; }
   int frames_with_pose() const { return with_pose_; }
+  int missing_frames() const { return missing_; }
   // First row with model_created (-1 before).
   int init_frame() const { return init_frame_; }
   // Rows with a pose over rows from the first model creation on; NaN before it.
@@ -49,10 +67,17 @@ class SessionOutput {
   TrackerState last_state() const { return last_state_; }
 
  private:
+  Status take_marker();
+  void release_marker();
+  Status write_row(const PoseRow& row, bool success);
+
   std::string dir_;
+  double fps_ = 30;
+  int marker_fd_ = -1;
+  bool committed_ = false;
   PosesWriter writer_;
   std::unique_ptr<SessionAnalytics> analytics_;
-  int frames_ = 0, with_pose_ = 0;
+  int frames_ = 0, with_pose_ = 0, missing_ = 0, last_frame_ = -1;
   int init_frame_ = -1, after_init_ = 0, with_pose_after_init_ = 0;
   TrackerState last_state_ = TrackerState::kInitialising;
 };

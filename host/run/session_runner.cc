@@ -10,7 +10,9 @@
 #include "graph/session_graph.h"
 #include "graph/tracker_processor.h"
 #include "host/io/session_reader.h"
+#include "host/io/session_fingerprint.h"
 #include "host/io/zones_yaml.h"
+#include "host/run/interrupt.h"
 #include "host/run/reader_source.h"
 #include "host/run/session_output.h"
 
@@ -25,7 +27,8 @@ int severity(int code) {
     case kExitOk: return 0;
     case kExitNoFace: return 1;
     case kExitBadInput: return 2;
-    default: return 3;
+    case kExitUsage: return 3;
+    default: return 4;  // interrupted (128 + signal)
   }
 }
 
@@ -55,6 +58,23 @@ static Status session_zones(const std::string& session_dir, std::vector<Zone>* z
   return load_zones(path, zones);
 }
 
+static RunOptionsRecord options_record(const RunOptions& o) {
+  RunOptionsRecord r;
+  r.backend = std::string(backend_name(o.backend));
+  r.pose = pose_solver_name(o.pose_solver);
+  r.reregister = o.reregister == ReregisterPolicy::kMixedView ? "mixed" : "step";
+  r.max_frames = o.max_frames;
+  r.in_flight = o.in_flight;
+  r.seed = o.seed;
+  r.extension = o.extension;
+  r.ba = o.bundle_adjustment;
+  r.gaze = o.gaze;
+  r.allow_gaps = o.allow_gaps;
+  r.tasks_file = o.tasks_file;
+  r.tasks_hash = o.tasks_hash;
+  return r;
+}
+
 int worse_exit(int a, int b) { return severity(a) >= severity(b) ? a : b; }
 
 Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& options,
@@ -73,7 +93,8 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     rep.out_dir = jobs[i].out_dir;
     auto r = std::make_unique<Running>();
     r->report = &rep;
-    Status s = r->reader.open(jobs[i].session_dir);
+    Status s = fingerprint_session(jobs[i].session_dir, &rep.summary.input);
+    if (s.ok()) s = r->reader.open(jobs[i].session_dir, options.allow_gaps);
     // Chapter 6 classifies the gaze against the session's zones (or the default cabin).
     TrackerOptions session_tracker = tracker;
     if (s.ok()) s = session_zones(jobs[i].session_dir, &session_tracker.gaze.zones);
@@ -83,7 +104,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     // Without the gaze stage there are no zones or eyes to analyse (docs/formats.md).
     std::optional<AnalyticsSetup> analytics;
     if (options.gaze) analytics = AnalyticsSetup{AnalyticsOptions{}, options.tasks};
-    if (s.ok()) s = r->output.open(jobs[i].out_dir, analytics);
+    if (s.ok()) s = r->output.open(jobs[i].out_dir, analytics, r->reader.rig().fps);
     if (!s.ok()) {
       rep.exit_code = kExitBadInput;
       rep.message = s.message();
@@ -133,6 +154,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     sum.init_frame = st.init_frame;
     sum.frames = r.output.frames();
     sum.frames_with_pose = r.output.frames_with_pose();
+    sum.missing_frames = r.output.missing_frames();
     sum.success_rate_after_init = r.output.success_rate_after_init();
     sum.models_built = st.models_built;
     sum.losses = st.losses;
@@ -150,6 +172,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     sum.pose_solver = pose_solver_name(options.pose_solver);
     sum.seed = options.seed;
     sum.in_flight = options.in_flight;
+    sum.options = options_record(options);
     sum.wall_s = r.has_started ? std::chrono::duration<double>(r.ended - r.started).count() : 0;
     sum.fps = sum.wall_s > 0 ? sum.frames / sum.wall_s : 0;
     if (!graph_status.ok() && r.end_status.ok()) r.end_status = graph_status;
@@ -160,8 +183,13 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
       sum.gaze = a->gaze();
     }
     if (!r.end_status.ok()) sum.error = r.end_status.message();
+    if (const int sig = interrupt_signal()) sum.interrupted = interrupt_signal_name(sig);
 
-    if (!sum.error.empty()) {
+    if (!sum.interrupted.empty()) {
+      rep.exit_code = 128 + interrupt_signal();
+      rep.message = rep.session_dir + ": interrupted by " + sum.interrupted + " after " +
+                    std::to_string(sum.frames) + " frames (summary.json says so)";
+    } else if (!sum.error.empty()) {
       rep.exit_code = kExitBadInput;
       rep.message = sum.error;
     } else if (sum.init_frame < 0) {
@@ -169,12 +197,13 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
       rep.message = rep.session_dir + ": no face found in " + std::to_string(sum.frames) +
                     " frames (init_frame -1)";
     }
-    if (Status s = write_summary(r.output.summary_path(), sum); !s.ok()) {
-      rep.exit_code = kExitBadInput;
-      rep.message = s.message();
-    } else {
-      rep.summary_written = true;
+    // The session's first error is its message: a row that could not be written names
+    // poses.csv even when summary.json then fails on the same full disk.
+    if (Status s = r.output.commit(sum); !s.ok()) {
+      rep.exit_code = worse_exit(rep.exit_code, kExitBadInput);
+      if (rep.message.empty() || sum.error.empty()) rep.message = s.message();
     }
+    rep.summary_written = r.output.committed();
   }
   return graph_status;
 }

@@ -23,8 +23,11 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;  // unreadable session / rig.yml, read or write error
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitNoFace = 3;    // the session ended without ever finding a face
+// SIGINT / SIGTERM stopped the run (128 + signal): summary.json has "interrupted".
+inline constexpr int kExitInterrupted = 130, kExitTerminated = 143;
 
-// The worse of two exit codes: bad input (1) > no face (3) > ok (0); usage (2) above all.
+// The worse of two exit codes: interrupted (130, 143) > usage (2) > bad input (1) > no face
+// (3) > ok (0).
 int worse_exit(int a, int b);
 
 struct SessionJob {

@@ -9,6 +9,7 @@
 
 #include "base/status.h"
 #include "engine/analytics/session_statistics.h"
+#include "host/io/session_fingerprint.h"
 
 namespace gazeflow {
 
@@ -21,8 +22,20 @@ struct GazeSummary {
   int frames_by_source[4] = {0, 0, 0, 0};
 };
 
+// The options a run was made with ("options": what decides the outputs, for telling a
+// rerun with other options from a complete one).
+struct RunOptionsRecord {
+  std::string backend = "auto", pose = "lm", reregister = "mixed";
+  int max_frames = -1, in_flight = 4;
+  int64_t seed = 1;
+  bool extension = true, ba = true, gaze = true, allow_gaps = false;
+  std::string tasks_file, tasks_hash;  // --tasks and a hash of its bytes ("" without)
+};
+
 struct RunSummary {
   std::string session;       // the input session directory
+  SessionFingerprint input;  // "input": what the outputs were made from
+  RunOptionsRecord options;  // "options"
   int init_frame = -1;       // frame of the first model creation; -1: no face was ever found
   int frames = 0;            // rows written to poses.csv
   int frames_with_pose = 0;  // rows with success = 1
@@ -35,6 +48,9 @@ struct RunSummary {
   double wall_s = 0;  // first frame read to last row written
   double fps = 0;     // frames / wall_s
   std::string error;  // why the session stopped early; empty when it did not
+  // "interrupted": the signal that stopped the run early (SIGINT / SIGTERM); empty if none.
+  std::string interrupted;
+  int missing_frames = 0;  // rows with success = 0 written for missing frames (--allow-gaps)
   // The model at the end (docs/pipeline.md): features, §5.4.1 extensions, and the §5.4.2
   // bundle adjustment — runs, keyframes, solver time (ms, all runs), last RMS (px), whether
   // it had stopped (the model stopped changing).

@@ -3,6 +3,8 @@
 #include "host/calib/stereo_calibration.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <filesystem>
@@ -216,7 +218,7 @@ TEST(StereoCalibration, MissingOrMismatchedInputIsAnError) {
   fs::copy_file(kData + "/left_intrinsics.yml", dir / "r_02.jpg");  // not an image
   s = calibrate_to_file(dir_globs(dir), {}, out, &r);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.message(), (dir / "r_02.jpg") + ": cannot read image");
+  EXPECT_EQ(s.message(), (dir / "r_02.jpg") + ": unreadable image");
 
   StereoCalibrationInput both = dir_globs(dir);
   both.left_video = dir / "l.avi";
@@ -312,6 +314,21 @@ TEST(CalibrateCli, WritesRigAndReportsErrors) {
                 log),
             1);
   EXPECT_EQ(read_text(log), "gazeflow calibrate: " + (dir / "none*.jpg") + ": no file matches\n");
+  // Issue 9: a bad --board says what is wrong with it, --square inf is refused before OpenCV
+  // sees it (it used to end in OpenCV's assertion), and the rig already written is kept.
+  const std::string before = read_text(out);
+  EXPECT_EQ(run("calibrate " + inputs + " --board 0x0 --square 25 -o " + out, log), 2);
+  EXPECT_EQ(read_text(log),
+            "gazeflow calibrate: --board must be COLSxROWS inner corners, each 2 to 1000 (e.g. "
+            "9x6; got '0x0')\n");
+  for (const char* square : {"inf", "nan", "-inf", "0"}) {
+    EXPECT_EQ(run("calibrate " + inputs + " --board 9x6 --square " + square + " -o " + out, log), 2)
+        << square;
+    const std::string text = read_text(log);
+    EXPECT_NE(text.find("--square"), std::string::npos) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  }
+  EXPECT_EQ(read_text(out), before);
 }
 
 }  // namespace

@@ -47,8 +47,9 @@ std::unique_ptr<SessionFiles> write_session(const std::string& name, int frames,
   std::string p = std::string(kPosesHeader) + "," + kPosesExtraHeader + "\n";
   for (const auto& r : testing::poses_from_truth(truth, init)) p += format_pose_row(r) + "\n";
   write_text(f.out / "poses.csv", p);
-  write_text(f.out / "summary.json", "{\"frames\": " + std::to_string(frames) +
-                                         ", \"init_frame\": " + std::to_string(init) + "}\n");
+  write_text(f.out / "summary.json",
+             testing::run_summary_text(f.session, "\"frames\": " + std::to_string(frames) +
+                                                      ", \"init_frame\": " + std::to_string(init)));
   return files;
 }
 
@@ -129,12 +130,15 @@ TEST(EvalFiles, MissingSummaryIsAnError) {
 TEST(EvalFiles, SummaryWithoutInitFrameIsAnError) {
   const auto files = write_session("noinit", 30, 0);
   const SessionFiles& f = *files;
-  write_text(f.out / "summary.json", "{\"frames\": 30}");
+  auto summary = [&](const std::string& members) {
+    write_text(f.out / "summary.json", testing::run_summary_text(f.session, members));
+  };
+  summary("\"frames\": 30");
   EvalReport report;
   Status s = evaluate(f.session.string(), f.out.string(), &report);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("missing key 'init_frame'"), std::string::npos) << s.message();
-  write_text(f.out / "summary.json", "{\"init_frame\": \"three\"}");
+  summary("\"frames\": 30, \"init_frame\": \"three\"");
   s = evaluate(f.session.string(), f.out.string(), &report);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("must be an integer"), std::string::npos) << s.message();
@@ -147,7 +151,8 @@ TEST(EvalFiles, SummaryWithoutInitFrameIsAnError) {
 TEST(EvalFiles, NullInitFrameScoresAsNoModel) {
   const auto files = write_session("nullinit", 30, 0);
   const SessionFiles& f = *files;
-  write_text(f.out / "summary.json", "{\"init_frame\": null}");
+  write_text(f.out / "summary.json",
+             testing::run_summary_text(f.session, "\"frames\": 30, \"init_frame\": null"));
   EvalReport report;
   const Status s = evaluate(f.session.string(), f.out.string(), &report);
   ASSERT_TRUE(s.ok()) << s.message();
@@ -163,6 +168,46 @@ TEST(EvalFiles, MissingTruthIsAnError) {
   const Status s = evaluate(f.session.string(), f.out.string(), &report);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message(), (f.session / "truth.csv").string() + ": cannot open");
+}
+
+// Issue 9, case 1: an OUT that is not one complete run of SESSION's current input is refused
+// with a message saying what is wrong, never scored.
+TEST(EvalFiles, IncompleteOrStaleOutputIsRefused) {
+  const auto files = write_session("stale", 30, 0);
+  const SessionFiles& f = *files;
+  EvalReport report;
+  auto refused = [&](const std::string& expected) {
+    const Status s = evaluate(f.session.string(), f.out.string(), &report);
+    EXPECT_FALSE(s.ok()) << expected;
+    EXPECT_NE(s.message().find(expected), std::string::npos) << s.message();
+    EXPECT_EQ(s.message().find('\n'), std::string::npos);
+    EXPECT_FALSE(fs::exists(f.out / "eval.json"));
+  };
+  auto summary = [&](const std::string& members) {
+    write_text(f.out / "summary.json", testing::run_summary_text(f.session, members));
+  };
+  // A run killed after it removed the old summary: the marker is still there.
+  fs::remove(f.out / "summary.json");
+  write_text(f.out / ".gazeflow-run", "gazeflow run in progress, pid 1\n");
+  refused("did not finish");
+  fs::remove(f.out / ".gazeflow-run");
+  summary("\"frames\": 30, \"init_frame\": 0, \"interrupted\": \"SIGINT\"");
+  refused("interrupted (SIGINT)");
+  summary("\"frames\": 30, \"init_frame\": 0, \"error\": \"x.png: unreadable image\"");
+  refused("stopped on an error (x.png: unreadable image)");
+  // The old summary of a longer run beside a shorter poses.csv.
+  summary("\"frames\": 60, \"init_frame\": 0");
+  refused("has 30 rows but summary.json says 60 frames");
+  // A summary from before the session's rig.yml changed.
+  summary("\"frames\": 30, \"init_frame\": 0");
+  write_text(f.session / "rig.yml", "%YAML:1.0\nchanged: 1\n");
+  refused("made from other input than");
+  write_text(f.out / "summary.json", "{\"frames\": 30, \"init_frame\": 0}\n");
+  refused("no input fingerprint");
+  // And the same OUT once consistent again is scored.
+  summary("\"frames\": 30, \"init_frame\": 0");
+  const Status ok = evaluate(f.session.string(), f.out.string(), &report);
+  EXPECT_TRUE(ok.ok()) << ok.message();
 }
 
 int run(const std::string& args, const fs::path& log) {

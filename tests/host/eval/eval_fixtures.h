@@ -2,6 +2,7 @@
 #pragma once
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -11,9 +12,21 @@
 #include "engine/gaze/zones.h"
 #include "engine/geometry/rotation.h"
 #include "host/io/poses_csv.h"
+#include "host/io/session_fingerprint.h"
 #include "host/io/truth_csv.h"
 
 namespace gazeflow::testing {
+
+// summary.json text of a complete run of `session` (which gets a stand-in rig.yml when it
+// has none, so that it can be fingerprinted) with the JSON members `members` added, e.g.
+// "\"frames\": 30, \"init_frame\": 3".
+inline std::string run_summary_text(const std::filesystem::path& session, const std::string& members) {
+  if (!std::filesystem::exists(session / "rig.yml")) std::ofstream(session / "rig.yml") << "%YAML:1.0\n";
+  SessionFingerprint fp;
+  if (!fingerprint_session(session.string(), &fp).ok()) return "";
+  return "{\"input\": {\"fingerprint\": \"" + fp.hash + "\"}" +
+         (members.empty() ? "" : ", " + members) + "}\n";
+}
 
 // A head that sweeps yaw over +-70, pitch over +-40 and roll over +-25 degrees at 30 fps
 // while translating and moving the eyes, blinking every 3 s for 5 frames and looking at

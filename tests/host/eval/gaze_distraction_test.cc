@@ -48,7 +48,8 @@ TEST(GazeEval, FiveDegreesOffFromHandWrittenFiles) {
       << "1,0.0333333" << pose << "0,0.0871557427476582,-0.996194698091746,0.9,0.9,,head,,\n"
       << "2,0.0666667" << pose << "0.642787609686539,0,-0.766044443118978,0.3,0.1,,held,,\n"
       << "3,0.1" << pose << "0.642787609686539,0,-0.766044443118978,,0.8,,eyes,,\n";
-  std::ofstream(out / "summary.json") << "{\"init_frame\": 0}\n";
+  std::ofstream(out / "summary.json")
+      << testing::run_summary_text(session, "\"frames\": 4, \"init_frame\": 0");
 
   EvalReport r;
   const Status s = evaluate(session.string(), out.string(), &r);

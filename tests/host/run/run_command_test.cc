@@ -16,115 +16,13 @@
 #include "host/io/json.h"
 #include "host/io/poses_csv.h"
 #include "host/sim/simulator.h"
+#include "tests/host/run/cli_fixture.h"
 
 namespace gazeflow {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr int kFrames = 45;  // the shortest simulated session: 1.5 s at 30 fps
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
-
-class RunCommand : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path() / ("gazeflow_run_cmd_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    session_ = rendered_session();
-    ASSERT_FALSE(session_.empty());
-  }
-
-  // ctest runs each test in its own process: the rendered session is cached in /tmp for the
-  // current gazeflow binary (which contains the simulator), rendered once and published
-  // with an atomic rename so that concurrent test processes never see half a session.
-  static std::string rendered_session() {
-    const fs::path tmp = fs::temp_directory_path();
-    const std::string name = "drive" + std::to_string(kFrames) + "_" + std::to_string(::getuid());
-    const std::string prefix = "gazeflow_test_cache_" + name + "_";
-    const std::string stamp =
-        std::to_string(fs::last_write_time(GAZEFLOW_BINARY).time_since_epoch().count());
-    const fs::path cache = tmp / (prefix + stamp);
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(tmp, ec))  // caches of older binaries
-      if (e.path().filename().string().rfind(prefix, 0) == 0 && e.path() != cache)
-        fs::remove_all(e.path(), ec);
-    if (!fs::exists(cache / "drive" / "truth.csv")) {
-      const fs::path part = tmp / ("gazeflow_test_part_" + name + "_" + std::to_string(::getpid()));
-      SimOptions o;
-      o.scenario = "driving";
-      o.seconds = (kFrames + 0.5) / o.fps;
-      o.seed = 5;
-      const Status s = render_session(o, (part / "drive").string());
-      EXPECT_TRUE(s.ok()) << s.message();
-      if (!s.ok()) return "";
-      fs::rename(part, cache, ec);  // fails when another process published first: fine
-      fs::remove_all(part, ec);
-    }
-    return (cache / "drive").string();
-  }
-
-  static void TearDownTestSuite() { fs::remove_all(root_); }
-
-  static Result gazeflow(const std::string& args) {
-    static int n = 0;
-    const fs::path out = root_ / ("stdout" + std::to_string(n)), err = root_ / ("stderr" + std::to_string(n));
-    ++n;
-    const std::string cmd = std::string(GAZEFLOW_BINARY) + " " + args + " >" + out.string() +
-                            " 2>" + err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-
-  // A session of the first `frames` rendered frames (left has `left_frames`; -1 = same).
-  static std::string partial_session(const std::string& name, int frames, int left_frames = -1,
-                                     bool with_rig = true) {
-    const fs::path d = root_ / name;
-    fs::create_directories(d / "right");
-    fs::create_directories(d / "left");
-    if (with_rig) fs::copy_file(fs::path(session_) / "rig.yml", d / "rig.yml");
-    for (int i = 0; i < frames; ++i) {
-      char file[32];
-      std::snprintf(file, sizeof file, "%06d.png", i);
-      fs::copy_file(fs::path(session_) / "right" / file, d / "right" / file);
-      if (left_frames < 0 || i < left_frames)
-        fs::copy_file(fs::path(session_) / "left" / file, d / "left" / file);
-    }
-    return d.string();
-  }
-
-  static json::Value summary(const fs::path& out) {
-    json::Value v;
-    const Status s = json::parse_file((out / "summary.json").string(), &v);
-    EXPECT_TRUE(s.ok()) << s.message();
-    return v;
-  }
-
-  static fs::path root_;
-  static std::string session_;
-};
-fs::path RunCommand::root_;
-std::string RunCommand::session_;
+class RunCommand : public CliFixture {};
 
 TEST_F(RunCommand, WritesOneRowPerFrameAndSummary) {
   const fs::path out = root_ / "out_run";
@@ -299,6 +197,14 @@ TEST_F(RunCommand, ReadErrorKeepsEarlierRows) {
   ASSERT_NE(s.find("error"), nullptr);
   EXPECT_NE(s.find("error")->string.find(bad), std::string::npos);
   EXPECT_EQ(s.find("frames")->number, 3);
+  // A truncated PNG: libpng's own lines used to appear next to gazeflow's error.
+  std::string png = slurp(d + "/left/000002.png");
+  std::ofstream(d + "/left/000002.png", std::ios::trunc | std::ios::binary) << png.substr(0, png.size() / 3);
+  const Result t = gazeflow("run " + d + " -o " + out.string() + " --backend cpu");
+  EXPECT_EQ(t.code, 1);
+  EXPECT_NE(t.err.find(d + "/left/000002.png: unreadable image"), std::string::npos) << t.err;
+  EXPECT_EQ(t.err.find("libpng"), std::string::npos) << t.err;
+  EXPECT_EQ(count_lines(t.err), 2) << t.err;  // the backend log line + one error line
 }
 
 TEST_F(RunCommand, NoFaceExitsThree) {

@@ -1,0 +1,100 @@
+// Grey image reading: libpng (simplified API) for plain 8-bit PNG, OpenCV for the rest.
+#include "host/io/grey_image.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace gazeflow {
+namespace {
+
+uint32_t be32(const unsigned char* p) {
+  return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
+}
+
+enum class PngKind { kNotPng, kPlain, kColourManaged };
+
+// libpng's simplified reader converts 16-bit data and colour-managed files (gAMA, iCCP,
+// sRGB, cHRM) to sRGB, which OpenCV does not: those few valid files keep OpenCV's decoder
+// so that every PNG gives the grey values it always gave. Anything malformed is kPlain:
+// libpng then says what is wrong.
+PngKind png_kind(const std::vector<unsigned char>& b) {
+  static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() < 8 || std::memcmp(b.data(), kSig, 8) != 0) return PngKind::kNotPng;
+  if (b.size() < 8 + 8 + 13 || std::memcmp(&b[12], "IHDR", 4) != 0 || be32(&b[8]) != 13)
+    return PngKind::kPlain;
+  if (b[8 + 8 + 8] > 8) return PngKind::kColourManaged;  // IHDR bit depth 16
+  for (size_t at = 8; at + 8 <= b.size();) {
+    const uint32_t len = be32(&b[at]);
+    const std::string type(reinterpret_cast<const char*>(&b[at + 4]), 4);
+    if (type == "gAMA" || type == "iCCP" || type == "sRGB" || type == "cHRM")
+      return PngKind::kColourManaged;
+    if (type == "IDAT" || type == "IEND" || len > b.size()) break;
+    at += 12 + static_cast<size_t>(len);
+  }
+  return PngKind::kPlain;
+}
+
+Status decode_png(const std::string& path, const std::vector<unsigned char>& bytes, cv::Mat* out) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  auto fail = [&](const char* what) {
+    const std::string msg = image.message[0] ? image.message : what;
+    png_image_free(&image);
+    return Status::Error(path + ": unreadable image (" + msg + ")");
+  };
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()))
+    return fail("not a PNG file");
+  // The file's own channels, colour in OpenCV's BGR order: no compositing, no conversion.
+  uint32_t format = image.format & (PNG_FORMAT_FLAG_ALPHA | PNG_FORMAT_FLAG_COLOR);
+  if (format & PNG_FORMAT_FLAG_COLOR) format |= PNG_FORMAT_FLAG_BGR;
+  image.format = format;
+  const int channels = static_cast<int>(PNG_IMAGE_SAMPLE_CHANNELS(format));
+  cv::Mat decoded(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC(channels));
+  if (!png_image_finish_read(&image, nullptr, decoded.data, static_cast<png_int_32>(decoded.step),
+                             nullptr))
+    return fail("decoding failed");
+  png_image_free(&image);
+  if (channels == 2) cv::extractChannel(decoded, decoded, 0);  // grey + alpha
+  to_grey(decoded, out);
+  return Status::Ok();
+}
+
+}  // namespace
+
+void to_grey(const cv::Mat& in, cv::Mat* out) {
+  if (in.channels() == 3) cv::cvtColor(in, *out, cv::COLOR_BGR2GRAY);
+  else if (in.channels() == 4) cv::cvtColor(in, *out, cv::COLOR_BGRA2GRAY);
+  else if (in.channels() == 2) cv::extractChannel(in, *out, 0);
+  else *out = in;
+  if (out->depth() != CV_8U) out->convertTo(*out, CV_8U, out->depth() == CV_16U ? 1.0 / 256 : 1.0);
+}
+
+Status read_grey_image(const std::string& path, cv::Mat* grey) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error(path + ": cannot open");
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return Status::Error(path + ": read error");
+  if (bytes.empty()) return Status::Error(path + ": unreadable image (empty file)");
+  if (png_kind(bytes) == PngKind::kPlain) return decode_png(path, bytes, grey);
+  cv::Mat img;
+  try {
+    img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    img.release();
+  }
+  if (img.empty()) return Status::Error(path + ": unreadable image");
+  to_grey(img, grey);
+  return Status::Ok();
+}
+
+}  // namespace gazeflow

@@ -1,0 +1,13 @@
+// The file names of a session's output directory (FORMATS.md "Outputs", docs/guarantees.md).
+#pragma once
+
+namespace gazeflow::output_files {
+
+inline constexpr const char* kPoses = "poses.csv";
+inline constexpr const char* kEvents = "events.csv";
+inline constexpr const char* kSummary = "summary.json";  // written last: the run is complete
+inline constexpr const char* kEval = "eval.json";        // `gazeflow eval`
+// Present while a run writes into the directory (and left behind by a killed one).
+inline constexpr const char* kRunMarker = ".gazeflow-run";
+
+}  // namespace gazeflow::output_files
