@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <vector>
@@ -19,6 +20,8 @@ namespace {
 uint32_t be32(const unsigned char* p) {
   return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
 }
+
+constexpr uint32_t kMaxSide = 65536;
 
 enum class PngKind { kNotPng, kPlain, kColourManaged };
 
@@ -54,6 +57,10 @@ Status decode_png(const std::string& path, const std::vector<unsigned char>& byt
   };
   if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()))
     return fail("not a PNG file");
+  // The header's size before allocating it: a 1-kB file may claim 10^12 pixels.
+  if (image.width > kMaxSide || image.height > kMaxSide ||
+      uint64_t(image.width) * image.height > (uint64_t(1) << 28))
+    return fail("image larger than 65536 px a side or 2^28 pixels");
   // The file's own channels, colour in OpenCV's BGR order: no compositing, no conversion.
   uint32_t format = image.format & (PNG_FORMAT_FLAG_ALPHA | PNG_FORMAT_FLAG_COLOR);
   if (format & PNG_FORMAT_FLAG_COLOR) format |= PNG_FORMAT_FLAG_BGR;
@@ -89,7 +96,7 @@ Status read_grey_image(const std::string& path, cv::Mat* grey) {
   cv::Mat img;
   try {
     img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {  // cv::Exception, also for an allocation that fails
     img.release();
   }
   if (img.empty()) return Status::Error(path + ": unreadable image");

@@ -198,6 +198,12 @@ class Parser {
     }
     v->type = Value::Type::kNumber;
     v->number = std::strtod(std::string(t_.substr(start, i_ - start)).c_str(), nullptr);
+    // 1e999 is valid JSON but no double: strtod makes it inf, which is no measurement (and
+    // what JsonWriter writes as null).
+    if (!std::isfinite(v->number)) {
+      i_ = start;
+      return fail("number out of range");
+    }
     return Status::Ok();
   }
 
@@ -222,10 +228,17 @@ class Parser {
         case 't': *s += '\t'; break;
         case 'u': {
           if (i_ + 4 > t_.size()) return fail("short \\u escape");
-          char* end = nullptr;
-          const std::string hex(t_.substr(i_, 4));
-          const unsigned long cp = std::strtoul(hex.c_str(), &end, 16);
-          if (*end) return fail("bad \\u escape");
+          // Exactly four hex digits (strtoul would also take a sign, spaces or "0x").
+          unsigned long cp = 0;
+          for (int k = 0; k < 4; ++k) {
+            const char h = t_[i_ + k];
+            const int d = h >= '0' && h <= '9'   ? h - '0'
+                          : h >= 'a' && h <= 'f' ? h - 'a' + 10
+                          : h >= 'A' && h <= 'F' ? h - 'A' + 10
+                                                 : -1;
+            if (d < 0) return fail("bad \\u escape");
+            cp = cp * 16 + static_cast<unsigned long>(d);
+          }
           i_ += 4;
           if (cp < 0x80) {
             *s += static_cast<char>(cp);

@@ -2,10 +2,12 @@
 #include "host/io/rig_yaml.h"
 
 #include <cmath>
+#include <exception>
 
 #include <opencv2/core/persistence.hpp>
 
 #include "host/io/atomic_file.h"
+#include "host/io/yaml_file.h"
 
 namespace gazeflow {
 namespace {
@@ -15,6 +17,15 @@ Status read_matrix(const cv::FileStorage& fs, const std::string& path, const cha
                    cv::Matx<double, R, C>* out) {
   cv::FileNode n = fs[key];
   if (n.empty()) return Status::Error(path + ": missing key '" + key + "'");
+  const std::string shape = std::to_string(R) + "x" + std::to_string(C);
+  // The shape before OpenCV allocates it: `rows: 100000 cols: 100000` would be 80 GB.
+  if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt() || !n["data"].isSeq() ||
+      !n["sizes"].empty())
+    return Status::Error(path + ": key '" + key + "' is not a matrix");
+  const int rows = static_cast<int>(n["rows"]), cols = static_cast<int>(n["cols"]);
+  if (rows < 1 || cols < 1 || rows > R * C || cols > R * C || rows * cols != R * C ||
+      n["data"].size() != static_cast<size_t>(R * C))
+    return Status::Error(path + ": key '" + key + "' must be " + shape);
   cv::Mat m;
   try {
     n >> m;
@@ -22,8 +33,7 @@ Status read_matrix(const cv::FileStorage& fs, const std::string& path, const cha
     return Status::Error(path + ": key '" + key + "' is not a matrix");
   }
   if (m.empty() || m.total() != static_cast<size_t>(R * C) || m.channels() != 1)
-    return Status::Error(path + ": key '" + key + "' must be " + std::to_string(R) + "x" +
-                         std::to_string(C));
+    return Status::Error(path + ": key '" + key + "' must be " + shape);
   m.convertTo(m, CV_64F);
   m = m.reshape(1, R);
   for (int r = 0; r < R; ++r)
@@ -31,32 +41,32 @@ Status read_matrix(const cv::FileStorage& fs, const std::string& path, const cha
   return Status::Ok();
 }
 
+// Image sizes: whole numbers of pixels (converting 1e300 to int would be undefined).
+constexpr double kMaxImageSide = 100000;
+
 Status read_int(const cv::FileStorage& fs, const std::string& path, const char* key, int* out) {
   cv::FileNode n = fs[key];
   if (n.empty() || (!n.isReal() && !n.isInt()))
     return Status::Error(path + ": missing or non-numeric key '" + key + "'");
-  *out = static_cast<int>(n.real());
-  if (*out <= 0) return Status::Error(path + ": key '" + key + "' must be positive");
+  const double v = n.real();
+  if (!(v >= 1 && v <= kMaxImageSide && v == std::floor(v)))
+    return Status::Error(path + ": key '" + key + "' must be a positive whole number of pixels (at most " +
+                         std::to_string(static_cast<int>(kMaxImageSide)) + ")");
+  *out = static_cast<int>(v);
   return Status::Ok();
 }
 
-}  // namespace
-
-Status load_rig(const std::string& path, StereoRig* rig) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
-      return Status::Error(path + ": cannot open");
-  } catch (const cv::Exception& e) {
-    return Status::Error(path + ": not a valid OpenCV YAML file");
-  }
+Status read_rig(const cv::FileStorage& fs, const std::string& path, StereoRig* rig) {
+  // A document whose root is not a map (empty, a sequence): FileStorage::operator[] would
+  // throw.
+  if (!fs.root().isMap()) return Status::Error(path + ": expected a map of the rig.yml keys");
   StereoRig r;
   Status s;
   if (!(s = read_int(fs, path, "image_width", &r.image_width))) return s;
   if (!(s = read_int(fs, path, "image_height", &r.image_height))) return s;
   cv::FileNode fps = fs["fps"];
-  if (fps.empty() || !(fps.isReal() || fps.isInt()) || fps.real() <= 0)
-    return Status::Error(path + ": missing or non-positive key 'fps'");
+  if (fps.empty() || !(fps.isReal() || fps.isInt()) || !(std::isfinite(fps.real()) && fps.real() > 0))
+    return Status::Error(path + ": missing, non-positive or non-finite key 'fps'");
   r.fps = fps.real();
   if (!(s = read_matrix(fs, path, "K_right", &r.right.K))) return s;
   if (!(s = read_matrix(fs, path, "D_right", &r.right.D))) return s;
@@ -69,6 +79,19 @@ Status load_rig(const std::string& path, StereoRig* rig) {
   if (!(s = check_rig(r, path))) return s;
   *rig = r;
   return Status::Ok();
+}
+
+}  // namespace
+
+Status load_rig(const std::string& path, StereoRig* rig) {
+  cv::FileStorage fs;
+  if (Status s = open_yaml(path, &fs); !s.ok()) return s;
+  // Reading nodes can throw too, not only open() (perf/fuzz/regressions/rig_yaml/).
+  try {
+    return read_rig(fs, path, rig);
+  } catch (const std::exception&) {
+    return Status::Error(path + ": not a valid OpenCV YAML file");
+  }
 }
 
 Status check_rig(const StereoRig& r, const std::string& path) {

@@ -61,24 +61,30 @@ Status fingerprint_session(const std::string& session_dir, SessionFingerprint* o
   // more than the run, and a changed frame file all but always changes its size.
   std::vector<std::pair<std::string, uintmax_t>> entries;
   auto add = [&](const fs::directory_entry& e, const std::string& rel) -> Status {
-    const uintmax_t size = e.file_size(ec);
-    if (ec) return Status::Error(e.path().string() + ": " + ec.message());
+    std::error_code size_ec;
+    const uintmax_t size = e.file_size(size_ec);
+    if (size_ec) return Status::Error(e.path().string() + ": " + size_ec.message());
     entries.emplace_back(rel, size);
     return Status::Ok();
   };
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
+  // Non-throwing iteration: a looping symlink is skipped as it is by the reader.
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::directory_entry& e = *it;
     const std::string name = e.path().filename().string();
     const std::string stem = e.path().stem().string();
-    if (e.is_directory(ec) && (name == "left" || name == "right")) {
-      for (const auto& f : fs::directory_iterator(e.path(), ec))
-        if (f.is_regular_file(ec))
-          if (Status s = add(f, name + "/" + f.path().filename().string()); !s.ok()) return s;
-      if (ec) return Status::Error(e.path().string() + ": " + ec.message());
-    } else if (e.is_regular_file(ec) && (stem == "left" || stem == "right")) {
+    std::error_code type_ec;
+    if (e.is_directory(type_ec) && (name == "left" || name == "right")) {
+      std::error_code sub_ec;
+      for (fs::directory_iterator f(e.path(), sub_ec); !sub_ec && f != end; f.increment(sub_ec)) {
+        std::error_code file_ec;
+        if (f->is_regular_file(file_ec))
+          if (Status s = add(*f, name + "/" + f->path().filename().string()); !s.ok()) return s;
+      }
+      if (sub_ec) return Status::Error(e.path().string() + ": " + sub_ec.message());
+    } else if (e.is_regular_file(type_ec) && (stem == "left" || stem == "right")) {
       if (Status s = add(e, name); !s.ok()) return s;
     }
   }
-  if (ec) return Status::Error(session_dir + ": " + ec.message());
   std::sort(entries.begin(), entries.end());
   for (const auto& [rel, size] : entries) {
     h = fnv1a(h, rel + '\0' + std::to_string(size) + '\0');

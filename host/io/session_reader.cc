@@ -16,10 +16,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The non-throwing forms throughout: a dangling or looping symlink among the frames is not a
+// frame, and must not throw out of the reader (perf/fuzz/regressions/session_dir/).
 std::vector<std::string> list_images(const fs::path& dir) {
   std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::directory_entry& e = *it;
+    std::error_code type_ec;
+    if (!e.is_regular_file(type_ec)) continue;
     std::string ext = e.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
     if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".bmp" ||
@@ -66,8 +71,12 @@ Status number_frames(const fs::path& dir, std::vector<std::string>* files, std::
 // left.<ext> / right.<ext>: the first regular file with that stem.
 std::string find_video(const fs::path& dir, const std::string& stem) {
   std::vector<std::string> found;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().stem() == stem) found.push_back(e.path().string());
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (it->is_regular_file(type_ec) && it->path().stem() == stem)
+      found.push_back(it->path().string());
+  }
   std::sort(found.begin(), found.end());
   return found.empty() ? "" : found.front();
 }

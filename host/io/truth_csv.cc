@@ -2,6 +2,7 @@
 #include "host/io/truth_csv.h"
 
 #include <fstream>
+#include <istream>
 
 #include "host/io/csv.h"
 
@@ -22,6 +23,10 @@ std::string format_truth_row(const TruthRow& r) {
 Status read_truth_csv(const std::string& path, std::vector<TruthRow>* rows) {
   std::ifstream in(path);
   if (!in) return Status::Error(path + ": cannot open");
+  return read_truth_csv(in, path, rows);
+}
+
+Status read_truth_csv(std::istream& in, const std::string& path, std::vector<TruthRow>* rows) {
   std::string line;
   if (!std::getline(in, line)) return Status::Error(path + ": empty file");
   const auto header = csv::split(line);
@@ -45,7 +50,9 @@ Status read_truth_csv(const std::string& path, std::vector<TruthRow>* rows) {
       v[i] = *x;
     }
     TruthRow r;
-    r.frame = static_cast<int>(v[0]);
+    const auto frame = csv::parse_count(f[0]);
+    if (!frame) return Status::Error(where + "column 'frame' must be a whole number >= 0");
+    r.frame = *frame;
     r.time_s = v[1];
     r.yaw_deg = v[2], r.pitch_deg = v[3], r.roll_deg = v[4];
     r.tx_mm = v[5], r.ty_mm = v[6], r.tz_mm = v[7];

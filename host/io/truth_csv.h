@@ -1,5 +1,6 @@
 // truth.csv (FORMATS.md), written by the simulator and read by the evaluator.
 #pragma once
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,7 @@ extern const char* const kTruthHeader;
 std::string format_truth_row(const TruthRow& r);
 // Reads the whole table; errors name the file, the line and the column.
 Status read_truth_csv(const std::string& path, std::vector<TruthRow>* rows);
+// The same from a stream; `name` stands for the file in the errors.
+Status read_truth_csv(std::istream& in, const std::string& name, std::vector<TruthRow>* rows);
 
 }  // namespace gazeflow

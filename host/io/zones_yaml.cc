@@ -3,11 +3,13 @@
 
 #include <cctype>
 #include <cmath>
+#include <exception>
 #include <set>
 
 #include <opencv2/core/persistence.hpp>
 
 #include "host/io/atomic_file.h"
+#include "host/io/yaml_file.h"
 
 namespace gazeflow {
 
@@ -98,13 +100,13 @@ Status parse_zones(const std::string& path, const cv::FileStorage& fs, std::vect
 }  // namespace
 
 Status load_zones(const std::string& path, std::vector<Zone>* zones) {
-  // OpenCV's YAML parser reports malformed input by throwing: one line naming the file.
+  cv::FileStorage fs;
+  if (Status s = open_yaml(path, &fs); !s.ok()) return s;
+  // Reading nodes can throw too (a root that is not a map): one line naming the file.
   try {
-    cv::FileStorage fs;
-    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
-      return Status::Error(path + ": cannot open");
+    if (!fs.root().isMap()) return Status::Error(path + ": missing sequence 'zones'");
     return parse_zones(path, fs, zones);
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {
     return Status::Error(path + ": not a valid OpenCV YAML file");
   }
 }
