@@ -26,6 +26,19 @@ if(GAZEFLOW_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# Sanitizer build (preset "asan", scripts/test-sanitize): a -fsanitize= list such as
+# "address,undefined"; empty is off. Any UBSan finding aborts, so the test fails.
+set(GAZEFLOW_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (e.g. address,undefined); empty: off")
+if(GAZEFLOW_SANITIZE)
+  # -O1 -g1: fast enough to run, line tables for the reports, and the least compile time
+  # (full -g costs a third more on the template-heavy sources).
+  add_compile_options(-fsanitize=${GAZEFLOW_SANITIZE} -fno-omit-frame-pointer -O1 -g1)
+  if(GAZEFLOW_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  add_link_options(-fsanitize=${GAZEFLOW_SANITIZE})
+endif()
+
 # Every module includes from the repository root: #include "kernels/ncc.h".
 include_directories(${CMAKE_SOURCE_DIR})
 

@@ -89,6 +89,10 @@ struct FaceModel {
   // Model-frame height (y, down) below which the face is mouth, chin and jaw: the region prior
   // for features added later (NaN when unknown: everything new is then rigid).
   double lower_face_y_mm = std::nan("");
+  // The creation frame's two face detections, their centres triangulated, minus m_o (model
+  // frame, as R = I at creation); NaN when unknown. A later frontal detection places the
+  // model from it (detection_hypothesis.h).
+  cv::Vec3d detected_face_offset{std::nan(""), std::nan(""), std::nan("")};
   std::vector<Feature> features;         // ascending id
   std::vector<Landmark> landmarks;       // none until the eye stage adds them
   std::vector<Keyframe> keyframes;       // ascending id

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "engine/geometry/projection.h"
+#include "engine/pipeline/detection_hypothesis.h"
 #include "engine/pipeline/face_detector.h"
 #include "engine/pose/stereo_pose.h"
 #include "engine/track/reacquisition.h"
@@ -50,6 +51,7 @@ TrackerStats FaceTracker::stats() const {
   s.models_built = c.models_built;
   s.losses = c.losses;
   s.reacquired = c.reacquired;
+  s.reacquired_at_detection = seeded_found_;
   s.frames = frames_;
   s.frames_with_pose = frames_with_pose_;
   s.last_init = last_init_;
@@ -84,10 +86,37 @@ Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, 
   reregisterer_.reset(model_);
   health_.reset();
   ba_->reset();
+  seeded_failures_ = 0;
   predictor_.reset(frame.index, model_.initial_pose());
   state_.model_built(frame.index);
   *built = true;
   return Status::Ok();
+}
+
+std::optional<Pose> FaceTracker::old_model_seed(const StereoFrame& frame, bool* face_seen) {
+  *face_seen = true;
+  const cv::Vec3d& d = model_.detected_face_offset;
+  if (seeded_failures_ >= options_.state.old_model_tries ||
+      !(std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2])))
+    return std::nullopt;
+  // The same detection initialise_model would run on this frame: without a face in both
+  // cameras no model could be built from it either.
+  const std::optional<FaceBoxes> boxes =
+      detector_->detect_stereo(frame.right, frame.left, options_.face_widen_px);
+  if (!boxes) {
+    *face_seen = false;
+    last_init_ = InitOutcome::kNoFace;
+    return std::nullopt;
+  }
+  const std::optional<cv::Vec3d> p = detected_face_point(rig_, *boxes);
+  if (!p) {
+    ++seeded_failures_;  // a face, but no place for it: counts as a failed search
+    return std::nullopt;
+  }
+  // The views in turn, one per detection (deterministic: by the count of failed searches).
+  const std::vector<cv::Matx33d> views = detection_rotations(model_, options_.reacquisition);
+  return detection_hypothesis(model_, views[static_cast<size_t>(seeded_failures_) % views.size()],
+                              *p);
 }
 
 Status FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* req) {
@@ -118,27 +147,33 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
   *req = TrackRequest{};
   // No model yet, or re-acquisition has failed for long: try to build a (new) model. The old
   // one keeps being searched for until a new one exists, so a driver who looks ahead again
-  // is found with the old rotation reference.
+  // is found with the old rotation reference: first where the detector sees the face, and
+  // only when that fails options.state.old_model_tries times does a new model replace it.
+  std::optional<Pose> seed;
   if (state_.wants_model()) {
-    FrameResult r;
-    r.frame = frame.index;
-    r.time_s = frame.time_s;
-    r.state = state_.state();
-    bool built;
-    if (Status s = try_initialise(frame, kernel, &built); !s.ok()) return s;
-    if (built) {
-      const Pose p = model_.initial_pose();
-      r.success = true;
-      r.confidence = 1;
-      r.translation_mm = p.t;
-      r.n_features = r.n_inliers = static_cast<int>(model_.features.size());
-      r.state = TrackerState::kTracking;
-      r.model_created = true;
-    }
-    if (built || !state_.has_model()) {
-      req->ready = r;
-      req->has_ready = true;
-      return Status::Ok();
+    bool face_seen = true;
+    if (state_.has_model()) seed = old_model_seed(frame, &face_seen);
+    if (!seed && face_seen) {
+      FrameResult r;
+      r.frame = frame.index;
+      r.time_s = frame.time_s;
+      r.state = state_.state();
+      bool built;
+      if (Status s = try_initialise(frame, kernel, &built); !s.ok()) return s;
+      if (built) {
+        const Pose p = model_.initial_pose();
+        r.success = true;
+        r.confidence = 1;
+        r.translation_mm = p.t;
+        r.n_features = r.n_inliers = static_cast<int>(model_.features.size());
+        r.state = TrackerState::kTracking;
+        r.model_created = true;
+      }
+      if (built || !state_.has_model()) {
+        req->ready = r;
+        req->has_ready = true;
+        return Status::Ok();
+      }
     }
   }
   // §5.4.2: a bundle adjustment due at this frame corrects the model before it is used.
@@ -146,7 +181,9 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
   if (Status s = ba_->apply_due(frame.index, &model_, &applied); !s.ok()) return s;
   req->reacquire = state_.state() == TrackerState::kLost ||
                    state_.state() == TrackerState::kReacquiring;
-  req->predicted = req->reacquire
+  req->seeded = seed.has_value();
+  req->predicted = seed ? *seed
+                   : req->reacquire
                        ? reacquisition_hypothesis(model_, predictor_.last(), state_.lost_frames(),
                                                   state_.state() == TrackerState::kLost,
                                                   options_.reacquisition)
@@ -245,6 +282,8 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
     out.reproj_px = pose.mean_reproj_px;
     out.confidence = pose.confidence;
     state_.pose_found();
+    if (req.seeded) ++seeded_found_;
+    seeded_failures_ = 0;
     predictor_.add(frame.index, pose.right_from_model);
     ++frames_with_pose_;
     if (Status s = update_model(frame, kernel, pose); !s.ok()) return s;
@@ -255,6 +294,7 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
         return s;
   } else {
     state_.pose_missed();
+    if (req.seeded) ++seeded_failures_;
   }
   out.state = state_.state();
   *result = out;

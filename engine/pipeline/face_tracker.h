@@ -16,6 +16,7 @@
 // Status error is an environment failure (kernel, atlas); a frame without a pose is data.
 #pragma once
 #include <memory>
+#include <optional>
 #include <random>
 #include <span>
 #include <vector>
@@ -50,6 +51,7 @@ struct TrackRequest {
   std::vector<TrackSlot> slots;  // slots[i] describes jobs[i], for the face's jobs
   std::vector<EyeSlot> eye_slots;  // the eye jobs (chapter 6) follow the face's in `jobs`
   bool reacquire = false;        // wide search after a loss
+  bool seeded = false;           // searched at a face detection (detection_hypothesis.h)
   Pose predicted;                // the pose the windows were placed with (seeds LM)
   FrameResult ready;             // set when no kernel work is needed (searching, init frame)
   bool has_ready = false;
@@ -60,6 +62,7 @@ struct TrackerStats {
   int models_built = 0;     // 1 + re-initialisations
   int losses = 0;           // tracking -> lost transitions
   int reacquired = 0;       // losses recovered with the same model (same rotation reference)
+  int reacquired_at_detection = 0;  // of them, found where the detector put the face
   int frames = 0, frames_with_pose = 0;
   int extensions = 0;       // §5.4.1 extensions of the current model
   int features = 0;         // features of the current model
@@ -102,6 +105,8 @@ class FaceTracker {
   TrackerStats stats() const;
   TrackerState state() const { return state_.state(); }
   const FaceModel* model() const { return state_.has_model() ? &model_ : nullptr; }
+  // The atlas side of the model's texture clusters (slots() = atlas textures it holds).
+  const TextureBank& texture_bank() const { return bank_; }
   const FrameDiagnostics& diagnostics() const { return diagnostics_; }
   const EyeStage* eye_stage() const { return eyes_.get(); }
 
@@ -109,6 +114,9 @@ class FaceTracker {
   FaceTracker(const StereoRig& rig, const TrackerOptions& options);
   // Tries to build a (new) model from this frame; *built says whether it did.
   Status try_initialise(const StereoFrame& frame, NccKernel& kernel, bool* built);
+  // Past rebuild_after: the old model's pose hypothesis from this frame's face detections, if
+  // it is still to be tried; *face_seen says whether both cameras showed a face at all.
+  std::optional<Pose> old_model_seed(const StereoFrame& frame, bool* face_seen);
   // Jobs for every visible feature in both cameras around `pose`.
   Status add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* request);
   // §5.3 per-camera trust from how well each camera's textures match its view.
@@ -127,6 +135,9 @@ class FaceTracker {
   ModelExtender extender_;
   FeatureHealth health_;
   int dropped_ = 0;
+  // Past rebuild_after: detector-seeded searches of the old model that failed (a new model
+  // may replace it after options.state.old_model_tries), and those that found it.
+  int seeded_failures_ = 0, seeded_found_ = 0;
   std::unique_ptr<BaScheduler> ba_;
   ProjectionKernel* projections_ = nullptr;
   std::unique_ptr<EyeStage> eyes_;  // null: no gaze

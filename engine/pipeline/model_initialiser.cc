@@ -11,6 +11,7 @@
 #include "engine/match/stereo_matcher.h"
 #include "engine/model/face_regions.h"
 #include "engine/model/model_builder.h"
+#include "engine/pipeline/detection_hypothesis.h"
 #include "engine/pipeline/tracker_options.h"
 
 namespace gazeflow {
@@ -106,6 +107,8 @@ Status initialise_model(const StereoRig& rig, const TrackerOptions& o, FaceDetec
     if (offset > (cam == Camera::kRight ? o.max_axis_offset : o.max_axis_offset_left))
       return done(InitOutcome::kNotFrontal);
   }
+  if (const std::optional<cv::Vec3d> p = detected_face_point(rig, *boxes))
+    built.detected_face_offset = *p - built.centre_in_cam;
   *model = std::move(built);
   return done(InitOutcome::kOk);
 }

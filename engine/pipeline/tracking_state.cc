@@ -7,6 +7,7 @@ Status TrackingStateOptions::Check() const {
   if (reacquire_after < 1) return Status::Error("tracking state: reacquire_after must be >= 1");
   if (rebuild_after < reacquire_after)
     return Status::Error("tracking state: rebuild_after must be >= reacquire_after");
+  if (old_model_tries < 0) return Status::Error("tracking state: old_model_tries must be >= 0");
   return Status::Ok();
 }
 

@@ -19,6 +19,11 @@ struct TrackingStateOptions {
   // Lost frames after which a new model may replace the old one (5 s at 30 fps: longer than
   // mirror or tachograph glances), built from the next frontal face.
   int rebuild_after = 150;
+  // Past rebuild_after, frames with a face in both cameras at which the old model is first
+  // searched for where the detector put it, at its views in turn (detection_hypothesis.h); a
+  // new model replaces it only after this many such searches failed in a row (two rounds of
+  // the reacquisition options' 8 views). 0: rebuild at the first detection.
+  int old_model_tries = 16;
 
   Status Check() const;
 };

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <vector>
 
@@ -76,6 +77,23 @@ Status decode_png(const std::string& path, const std::vector<unsigned char>& byt
   return Status::Ok();
 }
 
+// The formats a session folder may hold (list_images' extensions), by the signatures with
+// which cv::imdecode picks their decoders. OpenCV also decodes DICOM (GDCM), GDAL rasters,
+// OpenEXR, ...: a 160-byte DICOM makes GDCM allocate and clear gigabytes, another trips an
+// assert() in GDCM that aborts (perf/fuzz/regressions/grey_image/). A file that is not one of
+// these, or that GDCM would claim ("DICM" at byte 128), is refused rather than decoded.
+bool known_image_format(const std::vector<unsigned char>& b) {
+  auto starts = [&](std::initializer_list<unsigned char> sig) {
+    return b.size() >= sig.size() && std::equal(sig.begin(), sig.end(), b.begin());
+  };
+  if (b.size() >= 132 && std::memcmp(&b[128], "DICM", 4) == 0) return false;
+  const bool pnm = b.size() >= 3 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6' &&
+                   std::isspace(b[2]);
+  return pnm || starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}) ||
+         starts({0xFF, 0xD8, 0xFF}) || starts({'B', 'M'}) || starts({'I', 'I', 0x2A, 0x00}) ||
+         starts({'M', 'M', 0x00, 0x2A});
+}
+
 }  // namespace
 
 void to_grey(const cv::Mat& in, cv::Mat* out) {
@@ -92,9 +110,11 @@ Status read_grey_image(const std::string& path, cv::Mat* grey) {
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return Status::Error(path + ": read error");
   if (bytes.empty()) return Status::Error(path + ": unreadable image (empty file)");
-  if (png_kind(bytes) == PngKind::kPlain) return decode_png(path, bytes, grey);
+  if (!known_image_format(bytes))
+    return Status::Error(path + ": unreadable image (not a PNG, JPEG, PNM, BMP or TIFF file)");
   cv::Mat img;
   try {
+    if (png_kind(bytes) == PngKind::kPlain) return decode_png(path, bytes, grey);
     img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
   } catch (const std::exception&) {  // cv::Exception, also for an allocation that fails
     img.release();

@@ -15,7 +15,7 @@ namespace {
 // characters, expecting "---", and then neither parses nor skips what it finds. So the text
 // must be: directives and at most one bare "---" line, then lines where the first content
 // line and every line at column 0 is a key (not '-', '[', '{' or indented), and nothing after
-// a "..." end marker. Blank and comment lines are free.
+// a "..." end marker, on its line or later. Blank and comment lines are free.
 bool single_map_document(const std::string& text) {
   bool content = false, ended = false, marker = false;
   for (size_t from = 0; from < text.size();) {
@@ -26,7 +26,9 @@ bool single_map_document(const std::string& text) {
     const size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || line[first] == '#') continue;  // blank, comment
     if (ended) return false;
-    if (line.substr(0, 3) == "...") {
+    if (line.substr(0, 3) == "...") {  // the end marker, alone on its line
+      const size_t rest = line.find_first_not_of(" \t\r", 3);
+      if (rest != std::string_view::npos && line[rest] != '#') return false;
       ended = true;
       continue;
     }

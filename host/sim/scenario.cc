@@ -16,7 +16,30 @@ double uniform(std::mt19937* rng, double a, double b) {
   return std::uniform_real_distribution<double>(a, b)(*rng);
 }
 
+// Where a cabin zone is looked at from `origin`: the gaze angles (eye convention).
+void zone_angles(const std::vector<Zone>& zones, const char* name, const cv::Vec3d& origin,
+                 double* yaw, double* pitch) {
+  *yaw = *pitch = 0;
+  for (const auto& z : zones)
+    if (z.name == name) {
+      cv::Vec3d dir = z.center - origin;
+      eye_angles_from_direction(dir / cv::norm(dir), yaw, pitch);
+    }
+}
+
 }  // namespace
+
+const char* scene_event_name(SceneEventKind kind) {
+  switch (kind) {
+    case SceneEventKind::kLeanOut: return "lean_out";
+    case SceneEventKind::kBendDown: return "bend_down";
+    case SceneEventKind::kTurnAway: return "turn_away";
+    case SceneEventKind::kHandPass: return "hand_pass";
+    case SceneEventKind::kHandHold: return "hand_hold";
+    case SceneEventKind::kBlack: return "black";
+  }
+  return "?";
+}
 
 Status Scenario::Create(const SimOptions& o, const std::vector<Zone>& zones,
                         const cv::Vec3d& gaze_origin, std::unique_ptr<Scenario>* out) {
@@ -46,6 +69,8 @@ Status Scenario::Create(const SimOptions& o, const std::vector<Zone>& zones,
       std::mt19937 face_rng(seq);
       sc->add_phone_call(sc->duration_, &face_rng);
     }
+  } else if (n == "soak") {
+    sc->build_soak(o.seconds > 0 ? o.seconds : 3600, o.fps, zones, &rng);
   } else {
     return Status::Error("unknown scenario '" + n + "'");
   }
@@ -53,7 +78,12 @@ Status Scenario::Create(const SimOptions& o, const std::vector<Zone>& zones,
     sc->ir_ = Track(1.0);
     sc->sun_ = Track(n == "night" ? 0.0 : 0.2);
   }
-  if (!o.occluders) sc->hands_.clear();
+  if (!o.occluders) {
+    sc->hands_.clear();
+    std::erase_if(sc->events_, [](const SceneEvent& e) {
+      return e.kind == SceneEventKind::kHandPass || e.kind == SceneEventKind::kHandHold;
+    });
+  }
   sc->expression_scale_ = o.expressions;
   *out = std::move(sc);
   return Status::Ok();
@@ -93,6 +123,22 @@ void Scenario::add_hand_pass(double t0, double duration, std::mt19937* rng) {
   h.to = c + cv::Vec3d(uniform(rng, 150, 240), 320, -140);
   h.roll0 = uniform(rng, -40, -20);
   h.roll1 = uniform(rng, 15, 35);
+  hands_.push_back(h);
+}
+
+void Scenario::add_hand_hold(double t0, double duration, double hold, std::mt19937* rng) {
+  // The right hand comes up to the lower face (rubbing the nose, a hand on the chin, a cup),
+  // rests there and goes back down the way it came.
+  HandPass h;
+  h.t0 = t0;
+  h.duration = duration;
+  h.hold = hold;
+  const cv::Vec3d c = head0_;
+  h.from = c + cv::Vec3d(-260, 330, -150);
+  h.via = c + cv::Vec3d(uniform(rng, -30, 30), uniform(rng, 15, 45), -165);
+  h.to = c + cv::Vec3d(uniform(rng, -280, -200), 330, -140);
+  h.roll0 = uniform(rng, -40, -20);
+  h.roll1 = uniform(rng, -10, 10);
   hands_.push_back(h);
 }
 
@@ -204,18 +250,8 @@ void Scenario::build_fast(double seconds, std::mt19937* rng) {
   sun_ = Track(0.2);
 }
 
-void Scenario::build_driving(double seconds, bool night, const std::vector<Zone>& zones,
-                             std::mt19937* rng) {
-  duration_ = seconds;
-  gaze_driven_ = true;
-  if (night) {
-    brightness_ = 40;
-    exposure_ms_ = 16;  // low light: longer exposure, more motion blur (§7.4.1)
-    // Oncoming headlights shine in through the windscreen, from ahead of the driver.
-    const double a = kCabinCameraTiltDeg * kDeg;
-    sun_dir_ = cv::Vec3d(0.1, -std::sin(a) - 0.1, -std::cos(a));
-    sun_dir_ /= cv::norm(sun_dir_);
-  }
+double Scenario::add_glances(double t, double t_end, const std::vector<Zone>& zones,
+                             std::mt19937* rng, int* current) {
   struct Target {
     const char* zone;
     double weight, dwell_lo, dwell_hi;
@@ -234,12 +270,10 @@ void Scenario::build_driving(double seconds, bool night, const std::vector<Zone>
     return nullptr;
   };
   const cv::Vec3d origin = head0_ + gaze_origin_;
-  double t = kFrontal;
-  int current = -1;
-  while (t < seconds - 0.8) {
-    int next = current == -1 || (current != 0 && uniform(rng, 0, 1) < 0.85) ? 0 : pick(*rng);
-    if (next == current) next = 0;
-    if (next == current) next = 1 + static_cast<int>(uniform(rng, 0, 8));
+  while (t < t_end) {
+    int next = *current == -1 || (*current != 0 && uniform(rng, 0, 1) < 0.85) ? 0 : pick(*rng);
+    if (next == *current) next = 0;
+    if (next == *current) next = 1 + static_cast<int>(uniform(rng, 0, 8));
     const Target& tg = targets[next];
     const Zone* z = find(tg.zone);
     if (!z) break;
@@ -269,8 +303,26 @@ void Scenario::build_driving(double seconds, bool night, const std::vector<Zone>
     tz_.move(t + 0.05, head_dur, head0_[2] + (far_mirror ? -40 : gp > 20 ? -20 : uniform(rng, -15, 15)));
     if (dg > 25 && uniform(rng, 0, 1) < 0.4) blinks_.push_back({t + 0.02, 0.22, 1.0});
     t += std::max(saccade, head_dur + 0.05) + uniform(rng, tg.dwell_lo, tg.dwell_hi);
-    current = next;
+    *current = next;
   }
+  return t;
+}
+
+void Scenario::build_driving(double seconds, bool night, const std::vector<Zone>& zones,
+                             std::mt19937* rng) {
+  duration_ = seconds;
+  gaze_driven_ = true;
+  if (night) {
+    brightness_ = 40;
+    exposure_ms_ = 16;  // low light: longer exposure, more motion blur (§7.4.1)
+    // Oncoming headlights shine in through the windscreen, from ahead of the driver.
+    const double a = kCabinCameraTiltDeg * kDeg;
+    sun_dir_ = cv::Vec3d(0.1, -std::sin(a) - 0.1, -std::cos(a));
+    sun_dir_ /= cv::norm(sun_dir_);
+  }
+  double t = kFrontal;
+  int current = -1;
+  t = add_glances(t, seconds - 0.8, zones, rng, &current);
   // Back to the road at the end.
   for (Track* tr : {&gaze_yaw_, &gaze_pitch_, &yaw_, &pitch_, &roll_})
     tr->move(std::max(t, tr->end_time()), 0.4, 0);
@@ -311,6 +363,125 @@ void Scenario::build_driving(double seconds, bool night, const std::vector<Zone>
   }
 }
 
+double Scenario::add_departure(double t, SceneEventKind kind, double hold,
+                               const std::vector<Zone>& zones, std::mt19937* rng) {
+  // Where the head goes (from head0_) and how it is turned there. Positive yaw turns the face
+  // towards -x, the driver's right: the passenger seat of a left-hand-drive cab.
+  cv::Vec3d d(0, 0, 0);
+  double yaw = 0, pitch = 0;
+  const double roll = uniform(rng, -6, 6);
+  if (kind == SceneEventKind::kLeanOut) {
+    if (uniform(rng, 0, 1) < 0.5) {  // to the passenger seat: right and a little down
+      d = cv::Vec3d(-uniform(rng, 620, 700), uniform(rng, 100, 220), uniform(rng, -60, 20));
+      yaw = uniform(rng, 25, 50);
+      pitch = uniform(rng, 10, 30);
+    } else {  // to the window: left and forward, past the left camera's view
+      d = cv::Vec3d(uniform(rng, 570, 630), uniform(rng, -30, 30), -uniform(rng, 240, 280));
+      yaw = -uniform(rng, 25, 45);
+      pitch = uniform(rng, -5, 10);
+    }
+  } else if (kind == SceneEventKind::kBendDown) {  // picking something up from the floor
+    d = cv::Vec3d(uniform(rng, -120, 60), uniform(rng, 480, 540), -uniform(rng, 60, 120));
+    yaw = uniform(rng, -20, 20);
+    pitch = uniform(rng, 50, 70);
+  } else {  // looking back into the cab, past 90 deg, the head staying in the image
+    d = cv::Vec3d(uniform(rng, -40, 40), uniform(rng, -20, 40), uniform(rng, -20, 30));
+    yaw = (uniform(rng, 0, 1) < 0.5 ? 1 : -1) * uniform(rng, 120, 160);
+    pitch = uniform(rng, -10, 15);
+  }
+  auto move_all = [&](double t0, double dur, const cv::Vec3d& pos, double y, double p, double r,
+                      double gy, double gp) {
+    yaw_.move(t0, dur, y);
+    pitch_.move(t0, dur, p);
+    roll_.move(t0, dur, r);
+    tx_.move(t0, dur, pos[0]);
+    ty_.move(t0, dur, pos[1]);
+    tz_.move(t0, dur, pos[2]);
+    gaze_yaw_.move(t0, dur, gy);
+    gaze_pitch_.move(t0, dur, gp);
+  };
+  SceneEvent e{kind};
+  e.t0 = t;
+  const double turn_out = std::hypot(yaw - yaw_.end_value(), pitch - pitch_.end_value());
+  const double out = 0.5 + turn_out / 150.0 + cv::norm(d) / 900.0;
+  // The eyes look where the head goes (gaze angles ~ head angles, within the eyes' range).
+  move_all(t, out, head0_ + d, yaw, pitch, roll, yaw, pitch);
+  e.away0 = t + out;
+  e.away1 = e.away0 + hold;
+  // Back to the road ahead, where the driver sat.
+  double gy, gp;
+  zone_angles(zones, "road_center", head0_ + gaze_origin_, &gy, &gp);
+  gy += uniform(rng, -2, 2);
+  gp += uniform(rng, -2, 2);
+  const double back = 0.5 + std::hypot(yaw - 0.55 * gy, pitch - 0.45 * gp) / 150.0 + cv::norm(d) / 900.0;
+  move_all(e.away1, back,
+           head0_ + cv::Vec3d(uniform(rng, -10, 10), 0, uniform(rng, -15, 15)), 0.55 * gy,
+           0.45 * gp, uniform(rng, -3, 3), gy, gp);
+  e.t1 = e.away1 + back;
+  events_.push_back(e);
+  return e.t1 + uniform(rng, 0.5, 1.5);
+}
+
+void Scenario::build_soak(double seconds, double fps, const std::vector<Zone>& zones,
+                          std::mt19937* rng) {
+  duration_ = seconds;
+  gaze_driven_ = true;
+  sun_ = Track(0.22);
+  ir_ = Track(1.0);
+  // Black frames covering n whole frames from the first frame at or after t0.
+  auto add_black = [&](double t0, int n) {
+    const double f0 = std::ceil(t0 * fps - 1e-9);
+    const Interval iv{(f0 - 0.5) / fps, (f0 + n - 0.5) / fps};
+    black_.push_back(iv);
+    events_.push_back({SceneEventKind::kBlack, iv.t0, iv.t1, iv.t0, iv.t1});
+  };
+  const SceneEventKind departures[4] = {SceneEventKind::kLeanOut, SceneEventKind::kBendDown,
+                                        SceneEventKind::kTurnAway, SceneEventKind::kLeanOut};
+  double t = kFrontal;
+  int current = -1;
+  auto fits = [&](double d) { return t + d < seconds - 2; };
+  // Blocks of ~50 s: glances, a departure (every third one long: 6-10 s away), glances with a
+  // hand (a pass, or a hand resting 1.5-4 s), glances with a black frame and a black burst.
+  for (int block = 0;; ++block) {
+    t = add_glances(t, std::min(seconds - 2, t + uniform(rng, 12, 25)), zones, rng, &current);
+    if (!fits(18)) break;
+    const double hold = block % 3 == 2 ? uniform(rng, 6, 10) : uniform(rng, 1, 4);
+    t = add_departure(t, departures[block % 4], hold, zones, rng);
+    current = 0;
+    t = add_glances(t, t + uniform(rng, 6, 12), zones, rng, &current);
+    if (!fits(14)) break;
+    double span;
+    if (block % 2 == 0) {
+      span = uniform(rng, 1.4, 2.0);
+      add_hand_pass(t, span, rng);
+      events_.push_back({SceneEventKind::kHandPass, t, t + span, t, t + span});
+    } else {
+      const double reach = uniform(rng, 1.0, 1.4), rest = uniform(rng, 1.5, 4.0);
+      add_hand_hold(t, reach, rest, rng);
+      span = reach + rest;
+      events_.push_back({SceneEventKind::kHandHold, t, t + span, t + reach / 2, t + reach / 2 + rest});
+    }
+    // Sunlight: a patch or a shadow, and the illuminator's power drifting.
+    const double ts = t + span + uniform(rng, 0.5, 2.0);
+    sun_.move(ts, 0.3, block % 2 ? 0.02 : 0.5);
+    sun_.move(ts + 1.0, 0.4, 0.22);
+    ir_.move(ts, 0.5, uniform(rng, 0.92, 1.06));
+    add_black(t + span + uniform(rng, 1.0, 3.0), 1);
+    add_black(t + span + uniform(rng, 4.0, 6.0),
+              std::max(2, static_cast<int>(std::lround(uniform(rng, 0.3, 1.0) * fps))));
+    t = add_glances(t, t + span + uniform(rng, 7.5, 10), zones, rng, &current);
+  }
+  t = add_glances(t, seconds - 0.8, zones, rng, &current);
+  for (Track* tr : {&gaze_yaw_, &gaze_pitch_, &yaw_, &pitch_, &roll_})
+    tr->move(std::max(t, tr->end_time()), 0.4, 0);
+  add_sway(1.0, rng);
+  add_blinks(0.22, seconds, 0.0, rng);
+  std::sort(black_.begin(), black_.end(),
+            [](const Interval& a, const Interval& b) { return a.t0 < b.t0; });
+  std::stable_sort(events_.begin(), events_.end(),
+                   [](const SceneEvent& a, const SceneEvent& b) { return a.t0 < b.t0; });
+}
+
 SceneState Scenario::at(double t) const {
   SceneState s;
   const double fade = std::clamp((t - kFrontal) / 1.0, 0.0, 1.0);  // sway after the start
@@ -333,14 +504,35 @@ SceneState Scenario::at(double t) const {
   }
   s.eye_open = std::clamp(open_.at(t) * (1 - blink_closure(blinks_, t)), 0.0, 1.0);
   for (const auto& h : hands_) {
-    if (t < h.t0 || t > h.t0 + h.duration) continue;
-    const double u = min_jerk((t - h.t0) / h.duration);
+    if (t < h.t0 || t > h.t0 + h.duration + h.hold) continue;
+    double u, rest = 0;  // rest: weight of the tremor while the hand rests
+    if (h.hold <= 0) {
+      u = min_jerk((t - h.t0) / h.duration);
+    } else {
+      // Up to `via` (u = 0.5) and to rest there, then on: two min-jerk halves.
+      const double half = h.duration / 2, tt = t - h.t0;
+      if (tt < half) {
+        u = 0.5 * min_jerk(tt / half);
+      } else if (tt < half + h.hold) {
+        u = 0.5;
+        rest = std::sin(M_PI * (tt - half) / h.hold);
+      } else {
+        u = 0.5 + 0.5 * min_jerk((tt - half - h.hold) / half);
+      }
+    }
     // Quadratic Bezier through `via` at u = 0.5.
     const cv::Vec3d ctrl = 2 * h.via - 0.5 * (h.from + h.to);
     s.hand = true;
     s.hand_t = (1 - u) * (1 - u) * h.from + 2 * u * (1 - u) * ctrl + u * u * h.to;
+    if (rest > 0)  // a resting hand is never quite still
+      s.hand_t += rest * cv::Vec3d(3 * std::sin(2 * M_PI * 0.6 * t) + std::sin(2 * M_PI * 5.1 * t),
+                                   2 * std::sin(2 * M_PI * 0.45 * t + 1) +
+                                       0.8 * std::sin(2 * M_PI * 4.3 * t),
+                                   2 * std::sin(2 * M_PI * 0.3 * t + 2));
     s.hand_R = rotation_from_ypr({10 * std::sin(u * M_PI), 0, h.roll0 + (h.roll1 - h.roll0) * u});
   }
+  for (const Interval& b : black_)
+    if (t >= b.t0 && t < b.t1) s.black = true;
   s.ir_gain = ir_.at(t);
   s.sun_gain = sun_.at(t);
   s.expression.jaw_open = expression_scale_ * jaw_.at(t);

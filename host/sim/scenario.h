@@ -14,6 +14,11 @@
 //   pitch_wide    pitch down to +45 and up to -45, then the four corners of yaw +-60 with
 //                 pitch +-30, back to frontal (15 s)
 //   sweep_repeat  three yaw sweeps +90 / -90 / 0 with 2 s frontal holds between (30 s)
+//   soak          an hour of driving glances in blocks of ~50 s, each with the hard cases of
+//                 real sessions (REALISM.md): the head leaves the view (leaning out to the
+//                 passenger seat or the window, bending down out of the image, turning away
+//                 past 90 deg), a hand passing or resting over the face, black frames (3600 s;
+//                 not listed by sim_scenario_names(): for in-memory runs, perf/bench_soak.cc)
 #pragma once
 #include <memory>
 #include <random>
@@ -43,6 +48,30 @@ struct SceneState {
   double ir_gain = 1;   // IR illuminator power (relative)
   double sun_gain = 0;  // directional ambient light (relative)
   Expression expression;  // already scaled by SimOptions::expressions
+  bool black = false;     // a dropout frame (camera or illuminator): both images all zero
+};
+
+// The scripted hard cases of a scenario (only `soak` has any), for per-condition evaluation.
+enum class SceneEventKind {
+  kLeanOut,   // the head leaves the image sideways (passenger seat, window)
+  kBendDown,  // the head leaves the image downwards (picking something up)
+  kTurnAway,  // the head turns past 90 deg (looking back), staying in the image
+  kHandPass,  // a hand crosses the face
+  kHandHold,  // a hand comes up and rests over the face, then leaves
+  kBlack,     // black frames
+};
+const char* scene_event_name(SceneEventKind kind);
+
+struct SceneEvent {
+  SceneEventKind kind;
+  double t0 = 0, t1 = 0;  // the event: the head starts moving away ... is back at a driving pose
+  // The head is fully away (out of both images, or turned past 90 deg) over [away0, away1];
+  // for a hand hold the hand rests there, for black frames it is the black interval.
+  double away0 = 0, away1 = 0;
+  bool departure() const {
+    return kind == SceneEventKind::kLeanOut || kind == SceneEventKind::kBendDown ||
+           kind == SceneEventKind::kTurnAway;
+  }
 };
 
 class Scenario {
@@ -56,6 +85,8 @@ class Scenario {
   double exposure_ms() const { return exposure_ms_; }  // default exposure
   const cv::Vec3d& sun_dir() const { return sun_dir_; }  // unit, towards the source
   SceneState at(double t) const;
+  // The hard cases, in time order (empty but for `soak`).
+  const std::vector<SceneEvent>& events() const { return events_; }
 
  private:
   Scenario() = default;
@@ -63,9 +94,21 @@ class Scenario {
   void build_fast(double seconds, std::mt19937* rng);
   void build_driving(double seconds, bool night, const std::vector<Zone>& zones,
                      std::mt19937* rng);
+  // Glances between the cabin zones from t until a glance ends after t_end (build_driving's
+  // loop); `current` is the target looked at (-1: none yet). Returns the time after the last.
+  double add_glances(double t, double t_end, const std::vector<Zone>& zones, std::mt19937* rng,
+                     int* current);
+  void build_soak(double seconds, double fps, const std::vector<Zone>& zones, std::mt19937* rng);
+  // The head leaves the view (kind) at t, stays away `hold` s and comes back to the road;
+  // returns the time it is back.
+  double add_departure(double t, SceneEventKind kind, double hold, const std::vector<Zone>& zones,
+                       std::mt19937* rng);
   void add_sway(double scale, std::mt19937* rng);
   void add_blinks(double rate_hz, double t_end, double long_fraction, std::mt19937* rng);
   void add_hand_pass(double t0, double duration, std::mt19937* rng);
+  // A hand comes up over the lower face in duration / 2, rests there `hold` s (with a small
+  // tremor) and leaves in duration / 2.
+  void add_hand_hold(double t0, double duration, double hold, std::mt19937* rng);
   void add_phone_call(double seconds, std::mt19937* rng);
 
   double duration_ = 12, brightness_ = 80, exposure_ms_ = 8;
@@ -79,8 +122,14 @@ class Scenario {
     double t0, duration;
     cv::Vec3d from, via, to;
     double roll0, roll1;
+    double hold = 0;  // seconds resting at `via` (add_hand_hold); 0 = a plain pass
   };
   std::vector<HandPass> hands_;
+  struct Interval {
+    double t0, t1;  // [t0, t1)
+  };
+  std::vector<Interval> black_;  // black frames, in time order
+  std::vector<SceneEvent> events_;
   Track ir_{1.0}, sun_{0.0};
   Track jaw_, smile_, brow_;  // expression parameters before the scale
   double expression_scale_ = 1;

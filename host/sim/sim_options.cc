@@ -13,9 +13,16 @@ const std::vector<std::string>& sim_scenario_names() {
   return names;
 }
 
+const std::vector<std::string>& sim_long_scenario_names() {
+  static const std::vector<std::string> names = {"soak"};
+  return names;
+}
+
 Status SimOptions::Check() const {
   const auto& names = sim_scenario_names();
-  if (std::find(names.begin(), names.end(), scenario) == names.end()) {
+  const auto& long_names = sim_long_scenario_names();
+  if (std::find(names.begin(), names.end(), scenario) == names.end() &&
+      std::find(long_names.begin(), long_names.end(), scenario) == long_names.end()) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
     return Status::Error("unknown scenario '" + scenario + "' (" + list + ")");

@@ -12,8 +12,8 @@
 namespace gazeflow {
 
 struct SimOptions {
-  // Scenario: yaw_sweep, pitch_roll, driving, night, fast, talking, pitch_wide, sweep_repeat
-  // (see scenario.h).
+  // Scenario: yaw_sweep, pitch_roll, driving, night, fast, talking, pitch_wide, sweep_repeat,
+  // or the hour-long soak (see scenario.h).
   std::string scenario = "driving";
   double seconds = 0;     // session length; 0 = the scenario's default
   uint32_t seed = 1;      // every random choice derives from it (std::mt19937)
@@ -55,5 +55,8 @@ struct SimOptions {
 
 // The scenario names accepted by SimOptions::scenario, in help order.
 const std::vector<std::string>& sim_scenario_names();
+// Also accepted, but not listed with the others: hour-long scenarios meant to be rendered in
+// memory (perf/bench_soak.cc), not written out as PNG sessions ("soak").
+const std::vector<std::string>& sim_long_scenario_names();
 
 }  // namespace gazeflow

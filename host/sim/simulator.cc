@@ -301,6 +301,14 @@ void Simulator::render(int frame, cv::Mat* left, cv::Mat* right, TruthRow* truth
   const std::vector<const Mesh*> meshes = head_meshes(subs);
   last_state_ = subs[subs.size() / 2];
   last_head_mesh_ = meshes[subs.size() / 2];
+  if (last_state_.black) {
+    render_black(left, right);
+    if (truth_row) {
+      *truth_row = truth(frame);
+      truth_row->occluded = true;  // nothing of the face can be seen
+    }
+    return;
+  }
   cv::Mat grey;
   cv::Mat* outs[2] = {right, left};
   for (int c = 0; c < 2; ++c) {
@@ -313,11 +321,27 @@ void Simulator::render(int frame, cv::Mat* left, cv::Mat* right, TruthRow* truth
   }
 }
 
+void Simulator::render_black(cv::Mat* left, cv::Mat* right) {
+  for (int c = 0; c < 2; ++c) {
+    last_vis_[c].reset(cv::Rect());
+    last_occlusion_[c] = 0;
+  }
+  for (cv::Mat* out : {left, right})
+    if (out) {
+      out->create(options_.height, options_.width, CV_8UC1);
+      out->setTo(0);
+    }
+}
+
 void Simulator::render_state(const SceneState& s, uint64_t noise_seed, cv::Mat* left,
                              cv::Mat* right) {
   const std::vector<const Mesh*> meshes = head_meshes({s});
   last_state_ = s;
   last_head_mesh_ = meshes[0];
+  if (s.black) {
+    render_black(left, right);
+    return;
+  }
   cv::Mat grey;
   cv::Mat* outs[2] = {right, left};
   for (int c = 0; c < 2; ++c) {

@@ -47,12 +47,15 @@ class Simulator {
   const std::vector<HeadLandmark>& landmarks() const { return head_->landmarks(); }
   // The scene at a frame's exposure centre.
   SceneState state(int frame) const { return scenario_->at(time_of(frame)); }
+  // The scenario's time line (its hard cases: scenario().events()).
+  const Scenario& scenario() const { return *scenario_; }
   // Ground truth of a frame without rendering it (occluded needs a render: false here).
   TruthRow truth(int frame) const;
   // head frame -> right camera frame of a state.
   static void head_pose(const SceneState& s, cv::Matx33d* R, cv::Vec3d* t);
 
   // Renders frame `frame` (any order; same frame = same pixels). Either image may be null.
+  // A black frame (SceneState::black) is all zero in both cameras, and occluded in truth.
   void render(int frame, cv::Mat* left, cv::Mat* right, TruthRow* truth);
 
   // Renders an arbitrary scene state (no motion blur); `noise_seed` seeds the sensor noise.
@@ -76,6 +79,8 @@ class Simulator {
   void render_camera(int c, const std::vector<SceneState>& subs,
                      const std::vector<const Mesh*>& meshes, double gain, cv::Mat* grey);
   Lights make_lights(const SceneState& s, double gain) const;
+  // A black frame: zero images, nothing visible in the last render.
+  void render_black(cv::Mat* left, cv::Mat* right);
   std::vector<SceneState> exposure_states(double t) const;
 
   SimOptions options_;

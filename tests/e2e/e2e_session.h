@@ -3,6 +3,7 @@
 // scores the poses with the evaluator.
 #pragma once
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -22,15 +23,14 @@ struct E2eRun {
   EvalReport report;
   TrackerStats stats;
   std::vector<PoseRow> poses;
+  std::vector<TruthRow> truth;  // poses[i] and truth[i] are one frame
 };
 
-// Renders `frames` frames of `scenario` (session length `seconds`) and tracks them.
-inline E2eRun run_scenario(const std::string& scenario, double seconds, int frames,
-                           TrackerOptions options = {}) {
+// Renders frames [first, last) of the session `so` and tracks them from `first` on; `alter`
+// (when set) may change each rendered frame before it is tracked (a camera dropout).
+inline E2eRun run_frames(const SimOptions& so, int first, int last, TrackerOptions options = {},
+                         const std::function<void(StereoFrame*)>& alter = {}) {
   E2eRun run;
-  SimOptions so;
-  so.scenario = scenario;
-  so.seconds = seconds;
   std::unique_ptr<Simulator> sim;
   Status s = Simulator::Create(so, &sim);
   EXPECT_TRUE(s.ok()) << s.message();
@@ -42,14 +42,14 @@ inline E2eRun run_scenario(const std::string& scenario, double seconds, int fram
   EXPECT_TRUE(s.ok()) << s.message();
   if (!s.ok()) return run;
   auto kernel = make_ncc_kernel_cpu();
-  std::vector<TruthRow> truth;
-  for (int f = 0; f < std::min(frames, sim->frame_count()); ++f) {
+  for (int f = first; f < std::min(last, sim->frame_count()); ++f) {
     StereoFrame frame;
     frame.index = f;
     frame.time_s = sim->time_of(f);
     TruthRow t;
     sim->render(f, &frame.left, &frame.right, &t);
-    truth.push_back(t);
+    if (alter) alter(&frame);
+    run.truth.push_back(t);
     TrackRequest req;
     s = tracker->prepare(frame, *kernel, &req);
     EXPECT_TRUE(s.ok()) << s.message();
@@ -62,10 +62,20 @@ inline E2eRun run_scenario(const std::string& scenario, double seconds, int fram
     run.poses.push_back(to_pose_row(r));
   }
   run.stats = tracker->stats();
-  s = evaluate_rows(truth, run.poses, run.stats.init_frame, EvalOptions{}, &run.report);
+  s = evaluate_rows(run.truth, run.poses, run.stats.init_frame, EvalOptions{}, &run.report);
   EXPECT_TRUE(s.ok()) << s.message();
-  std::printf("%s, %d frames:\n%s", scenario.c_str(), frames, format_eval_table(run.report).c_str());
+  std::printf("%s, frames %d-%d:\n%s", so.scenario.c_str(), first, last - 1,
+              format_eval_table(run.report).c_str());
   return run;
+}
+
+// Renders `frames` frames of `scenario` (session length `seconds`) and tracks them.
+inline E2eRun run_scenario(const std::string& scenario, double seconds, int frames,
+                           TrackerOptions options = {}) {
+  SimOptions so;
+  so.scenario = scenario;
+  so.seconds = seconds;
+  return run_frames(so, 0, frames, std::move(options));
 }
 
 inline double bin_error(const std::vector<BinError>& bins, const std::string& name) {

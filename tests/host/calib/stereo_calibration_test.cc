@@ -218,7 +218,8 @@ TEST(StereoCalibration, MissingOrMismatchedInputIsAnError) {
   fs::copy_file(kData + "/left_intrinsics.yml", dir / "r_02.jpg");  // not an image
   s = calibrate_to_file(dir_globs(dir), {}, out, &r);
   ASSERT_FALSE(s.ok());
-  EXPECT_EQ(s.message(), (dir / "r_02.jpg") + ": unreadable image");
+  EXPECT_EQ(s.message(),
+            (dir / "r_02.jpg") + ": unreadable image (not a PNG, JPEG, PNM, BMP or TIFF file)");
 
   StereoCalibrationInput both = dir_globs(dir);
   both.left_video = dir / "l.avi";
