@@ -264,7 +264,7 @@ struct Sample {
   double seconds = 0, wall_s = 0, rss_mb = 0, heap_mb = 0;
   int atlas_textures = 0, atlas_entries = 0, bank_slots = 0;
   int features = 0, textures = 0, max_cluster = 0, keyframes = 0, observations = 0;
-  int landmarks = 0, feature_ids = 0, extensions = 0, dropped = 0, models_built = 0;
+  int landmarks = 0, feature_ids = 0, extensions = 0, dropped = 0, evicted = 0, models_built = 0;
   std::string state;
 };
 
@@ -444,6 +444,12 @@ class Soak {
     return Status::Ok();
   }
 
+  int feature_bound() const {
+    return std::max(options_.extension.max_features,
+                    options_.grid_cells * options_.grid_cells * options_.corners_per_cell +
+                        options_.extension.max_new_features);
+  }
+
   void sample(const FaceTracker& tracker, const FrameResult& r) {
     Sample s;
     s.frame = r.frame;
@@ -457,6 +463,7 @@ class Soak {
     const TrackerStats st = tracker.stats();
     s.extensions = st.extensions;
     s.dropped = st.dropped;
+    s.evicted = st.evicted;
     s.models_built = st.models_built;
     s.state = tracker_state_name(tracker.state());
     if (const FaceModel* m = tracker.model()) {
@@ -470,18 +477,18 @@ class Soak {
       for (const Keyframe& k : m->keyframes) s.observations += static_cast<int>(k.observations.size());
       s.landmarks = static_cast<int>(m->landmarks.size());
     }
-    // Bounds (engine options): a cluster holds at most reregister.max_cluster textures, each
-    // with one atlas slot per camera, plus the two eyes' textures in both cameras; BA adds
-    // keyframes up to ba.max_keyframes, extensions one each; a model starts with at most
-    // grid_cells^2 x corners_per_cell features and each extension adds at most
-    // extension.max_new_features.
+    // Bounds (engine options), none growing with the session: a cluster holds at most
+    // reregister.max_cluster textures, each with one atlas slot per camera, plus the two
+    // eyes' textures in both cameras; the model holds at most feature_bound() features
+    // (extension.max_features, or a creation and one extension if that is more); BA adds
+    // keyframes up to ba.max_keyframes and each extension view that still has features one.
     const int max_cluster = options_.reregister.max_cluster;
-    const int feature_bound = options_.grid_cells * options_.grid_cells * options_.corners_per_cell +
-                              options_.extension.max_new_features * s.extensions;
-    const bool ok = s.max_cluster <= max_cluster && s.features <= feature_bound &&
-                    s.bank_slots <= 2 * max_cluster * s.features &&
+    const int features = feature_bound();
+    const bool ok = s.max_cluster <= max_cluster && s.features <= features &&
+                    s.bank_slots <= 2 * max_cluster * features &&
+                    s.atlas_textures <= 2 * max_cluster * features + 4 &&
                     s.atlas_textures <= s.bank_slots + 4 &&
-                    s.keyframes <= options_.ba.max_keyframes + s.extensions + 1 &&
+                    s.keyframes <= options_.ba.max_keyframes + features &&
                     s.observations <= 2 * s.features * std::max(1, s.keyframes);
     if (!ok) ++bound_violations_;
     std::lock_guard<std::mutex> l(samples_mutex_);  // the sink reads the last one
@@ -564,11 +571,14 @@ class Soak {
     w->key("eye_textures").value(4);
     w->key("initial_features_max").value(options_.grid_cells * options_.grid_cells * options_.corners_per_cell);
     w->key("features_per_extension_max").value(options_.extension.max_new_features);
+    w->key("max_features").value(options_.extension.max_features);
+    w->key("features_max").value(feature_bound());
     w->key("ba_max_keyframes").value(options_.ba.max_keyframes);
     w->key("rule").value(
-        "max_cluster <= max_cluster; features <= initial_features_max + features_per_extension_max "
-        "x extensions; bank_slots <= 2 x max_cluster x features; atlas_textures <= bank_slots + "
-        "eye_textures (between frames); keyframes <= ba_max_keyframes + extensions + 1");
+        "max_cluster <= max_cluster; features <= features_max = max(max_features, "
+        "initial_features_max + features_per_extension_max); bank_slots <= 2 x max_cluster x "
+        "features_max; atlas_textures <= bank_slots + eye_textures (between frames); keyframes "
+        "<= ba_max_keyframes + features_max; observations <= 2 x features x keyframes");
     w->key("samples_violating").value(bound_violations_);
     w->key("max_seen").begin_object();
     w->key("atlas_textures").value(atlas_max);
@@ -609,6 +619,7 @@ class Soak {
     w->key("frames_with_pose").value(st.frames_with_pose);
     w->key("extensions").value(st.extensions);
     w->key("dropped").value(st.dropped);
+    w->key("evicted").value(st.evicted);
     w->key("ba_runs").value(st.ba.runs);
     w->key("ba_keyframes").value(st.ba.keyframes);
     w->key("analytics_events").value(static_cast<int64_t>(analytics_events_));
@@ -742,6 +753,7 @@ class Soak {
       w->key("feature_ids").value(s.feature_ids);
       w->key("extensions").value(s.extensions);
       w->key("dropped").value(s.dropped);
+      w->key("evicted").value(s.evicted);
       w->key("models_built").value(s.models_built);
       w->key("state").value(s.state);
       w->end_object();

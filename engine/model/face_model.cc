@@ -33,6 +33,26 @@ int FaceModel::add_keyframe(Keyframe keyframe) {
   return keyframes.back().id;
 }
 
+bool FaceModel::remove_feature(int id) {
+  const size_t before = features.size();
+  std::erase_if(features, [id](const Feature& f) { return f.id == id; });
+  if (features.size() == before) return false;
+  for (Keyframe& k : keyframes)
+    std::erase_if(k.observations, [id](const Observation& o) { return o.feature_id == id; });
+  for (size_t k = keyframes.size(); k-- > 1;)
+    if (keyframes[k].observations.empty()) keyframes.erase(keyframes.begin() + k);
+  return true;
+}
+
+bool FaceModel::remove_keyframe(int id) {
+  for (size_t k = 1; k < keyframes.size(); ++k)
+    if (keyframes[k].id == id) {
+      keyframes.erase(keyframes.begin() + k);
+      return true;
+    }
+  return false;
+}
+
 const Feature* FaceModel::find_feature(int id) const {
   // Ids are assigned in increasing order and features are only appended or erased.
   const auto it = std::lower_bound(features.begin(), features.end(), id,

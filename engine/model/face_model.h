@@ -111,6 +111,12 @@ struct FaceModel {
   // azimuth_deg() / occlusion_limits()), assigning the next id. Returns the id.
   int add_feature(Feature feature);
   int add_keyframe(Keyframe keyframe);
+  // Removes a feature and its observations; a keyframe left without observations goes too,
+  // except the first (the creation keyframe, BA's gauge, §5.4.2). False if there is no such
+  // feature.
+  bool remove_feature(int id);
+  // Removes a keyframe other than the first; false if there is no such one.
+  bool remove_keyframe(int id);
   const Feature* find_feature(int id) const;
   Feature* find_feature(int id);
   // Ids of the features visible at a head rotation (relative to creation).

@@ -103,6 +103,7 @@ Status ModelExtensionOptions::Check() const {
     return fail("need 0 <= min_axis_distance_mm < max_axis_distance_mm");
   if (!(max_reprojection_px > 0)) return fail("max_reprojection_px must be > 0");
   if (max_new_features < 1) return fail("max_new_features must be >= 1");
+  if (max_features < 1) return fail("max_features must be >= 1");
   return Status::Ok();
 }
 
@@ -110,22 +111,40 @@ ModelExtender::ModelExtender(const StereoRig& rig, const ModelExtensionOptions& 
                              const StereoSettings& stereo)
     : rig_(rig), options_(options), stereo_(stereo) {}
 
-void ModelExtender::reset(const FaceModel& model) { views_.assign(1, model.initial_pose().R); }
+void ModelExtender::reset(const FaceModel& model) {
+  views_.assign(1, View{model.initial_pose().R, {}, false});
+  extensions_ = 0;
+}
+
+std::vector<int> ModelExtender::forget(std::span<const int> feature_ids) {
+  std::vector<int> keyframes;
+  for (size_t v = views_.size(); v-- > 1;) {
+    std::vector<int>& ids = views_[v].ids;
+    std::erase_if(ids, [&](int id) {
+      return std::find(feature_ids.begin(), feature_ids.end(), id) != feature_ids.end();
+    });
+    if (!views_[v].added || !ids.empty()) continue;
+    if (views_[v].keyframe >= 0) keyframes.push_back(views_[v].keyframe);
+    views_.erase(views_.begin() + v);
+  }
+  return keyframes;
+}
 
 bool ModelExtender::wants_extension(const Pose& pose, const int tracked_inliers[2],
                                     double mean_reproj_px) const {
   if (!options_.enabled || views_.empty() || !(mean_reproj_px <= options_.max_pose_reproj_px))
     return false;
   if (std::min(tracked_inliers[0], tracked_inliers[1]) >= options_.min_tracked) return false;
-  for (const cv::Matx33d& R : views_)
-    if (rotation_angle_deg(R, pose.R) < options_.min_view_step_deg) return false;
+  for (const View& v : views_)
+    if (rotation_angle_deg(v.R, pose.R) < options_.min_view_step_deg) return false;
   return true;
 }
 
 Status ModelExtender::extend(const StereoFrame& frame, const Pose& pose, NccKernel& kernel,
                              FaceModel* model, ExtensionReport* report) {
   *report = ExtensionReport{};
-  views_.push_back(pose.R);  // tried from here: do not retry every frame at this view
+  views_.push_back(View{pose.R, {}, false});  // tried from here: not again at every frame
+  ++extensions_;
   const Region region = search_region(rig_, *model, pose, options_);
   if (region.empty() || region.box[0].area() == 0 || region.box[1].area() == 0) return Status::Ok();
 
@@ -257,6 +276,9 @@ Status ModelExtender::extend(const StereoFrame& frame, const Pose& pose, NccKern
     k.observations.push_back({id, Camera::kRight, c.match->src});
     k.observations.push_back({id, Camera::kLeft, c.match->dst});
   }
+  views_.back().ids = report->new_ids;
+  views_.back().added = !report->new_ids.empty();
+  views_.back().keyframe = report->keyframe;
   return Status::Ok();
 }
 

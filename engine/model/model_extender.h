@@ -10,6 +10,7 @@
 //   if (ext.wants_extension(pose, inliers, reproj_px))
 //     ext.extend(frame, pose, kernel, &model, &report);  // then upload report.new_ids
 #pragma once
+#include <span>
 #include <vector>
 
 #include "base/status.h"
@@ -54,6 +55,11 @@ struct ModelExtensionOptions {
   double max_reprojection_px = 2.0;
   double min_point_separation_mm = 4;
   int max_new_features = 40;  // per extension (the best-correlating ones)
+  // The model's bound: past it, the extension features least recently used by the pose leave
+  // (engine/track/feature_usage.h), so that an hour of turns cannot grow the model, its
+  // textures and BA without limit. 300 is about 1.5x what the ±90° yaw sweep builds (204);
+  // the soak's hour of turns, bends and re-entries grew past 500 unbounded (docs/soak.md).
+  int max_features = 300;
   // Warp each right texture to the left camera's view of the model cylinder before the
   // stereo search (the two cameras see the turned side foreshortened differently).
   bool warp_stereo = true;
@@ -97,13 +103,26 @@ class ModelExtender {
   Status extend(const StereoFrame& frame, const Pose& right_from_model, NccKernel& kernel,
                 FaceModel* model, ExtensionReport* report);
 
-  int extensions() const { return static_cast<int>(views_.size()) - 1; }
+  // Features that left the model: a view whose features have all left may be extended from
+  // again. Returns the keyframes of those views (ExtensionReport::keyframe), for the caller
+  // to remove: nothing of the view is left to refine.
+  std::vector<int> forget(std::span<const int> feature_ids);
+
+  int extensions() const { return extensions_; }
+  int views() const { return static_cast<int>(views_.size()); }  // creation + kept extensions
 
  private:
+  struct View {
+    cv::Matx33d R;          // the rotation of the creation or of an extension
+    std::vector<int> ids;   // the features it added that are still in the model
+    int keyframe = -1;      // the keyframe holding their first observations
+    bool added = false;     // it added any
+  };
   StereoRig rig_;
   ModelExtensionOptions options_;
   StereoSettings stereo_;
-  std::vector<cv::Matx33d> views_;  // rotations of the creation and of every extension
+  std::vector<View> views_;
+  int extensions_ = 0;
 };
 
 }  // namespace gazeflow

@@ -59,6 +59,7 @@ TrackerStats FaceTracker::stats() const {
   s.features = static_cast<int>(model_.features.size());
   s.demoted = health_.demoted_count();
   s.dropped = dropped_;
+  s.evicted = evicted_;
   s.ba = ba_->stats();
   return s;
 }
@@ -85,6 +86,7 @@ Status FaceTracker::try_initialise(const StereoFrame& frame, NccKernel& kernel, 
   extender_.reset(model_);
   reregisterer_.reset(model_);
   health_.reset();
+  usage_.reset();
   ba_->reset();
   seeded_failures_ = 0;
   predictor_.reset(frame.index, model_.initial_pose());
@@ -195,13 +197,22 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
   return Status::Ok();
 }
 
+Status FaceTracker::remove_feature(int id, NccKernel& kernel) {
+  if (Status s = bank_.remove(id, kernel); !s.ok()) return s;
+  model_.remove_feature(id);
+  health_.forget(id);
+  usage_.forget(id);
+  const int ids[1] = {id};
+  for (int k : extender_.forget(ids)) model_.remove_keyframe(k);
+  return Status::Ok();
+}
+
 Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
                                  const StereoPoseResult& pose) {
   health_.update(model_, diagnostics_.tracked, pose.right_from_model);
+  usage_.record(frame.index, diagnostics_.used, pose);
   for (int id : health_.to_drop()) {
-    if (Status s = bank_.remove(id, kernel); !s.ok()) return s;
-    std::erase_if(model_.features, [id](const Feature& f) { return f.id == id; });
-    health_.forget(id);
+    if (Status s = remove_feature(id, kernel); !s.ok()) return s;
     ++dropped_;
   }
   std::vector<int> grown;
@@ -223,6 +234,16 @@ Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
   }
   ba_->after_frame(frame.index, diagnostics_.used, pose,
                    diagnostics_.extended ? diagnostics_.extension.keyframe : -1, &model_);
+  // The model's bound: the extension features the pose has used least recently leave (after
+  // BA took this frame's observations, so that none of a removed feature stays behind).
+  if (diagnostics_.extended) {
+    const std::vector<int> out = usage_.over_budget(
+        model_, options_.extension.max_features, [this](int id) { return health_.demoted(id); },
+        diagnostics_.extension.new_ids);
+    for (int id : out)
+      if (Status s = remove_feature(id, kernel); !s.ok()) return s;
+    evicted_ += static_cast<int>(out.size());
+  }
   return Status::Ok();
 }
 

@@ -36,6 +36,7 @@
 #include "engine/pose/pose.h"
 #include "engine/pose/stereo_pose.h"
 #include "engine/track/feature_health.h"
+#include "engine/track/feature_usage.h"
 #include "engine/track/pose_predictor.h"
 #include "engine/track/reregisterer.h"
 #include "engine/track/texture_bank.h"
@@ -68,6 +69,7 @@ struct TrackerStats {
   int features = 0;         // features of the current model
   int demoted = 0;          // of them, kept out of the pose by their residual history
   int dropped = 0;          // features dropped from the model after a long demotion
+  int evicted = 0;          // extension features removed to keep the model's bound
   BaStats ba;               // §5.4.2 runs of the current model
   InitOutcome last_init = InitOutcome::kNoFace;  // why the last initialisation attempt ended
 };
@@ -123,6 +125,8 @@ class FaceTracker {
   void camera_weights(const TrackedFeatures& used, const Pose& pose, double w[2]) const;
   // After a tracked pose: re-registering, model extension and their atlas uploads.
   Status update_model(const StereoFrame& frame, NccKernel& kernel, const StereoPoseResult& pose);
+  // Removes a feature from the model, the atlas and every per-feature record.
+  Status remove_feature(int id, NccKernel& kernel);
 
   StereoRig rig_;
   TrackerOptions options_;
@@ -134,7 +138,8 @@ class FaceTracker {
   Reregisterer reregisterer_;
   ModelExtender extender_;
   FeatureHealth health_;
-  int dropped_ = 0;
+  FeatureUsage usage_;
+  int dropped_ = 0, evicted_ = 0;
   // Past rebuild_after: detector-seeded searches of the old model that failed (a new model
   // may replace it after options.state.old_model_tries), and those that found it.
   int seeded_failures_ = 0, seeded_found_ = 0;

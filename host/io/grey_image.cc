@@ -15,6 +15,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "host/io/image_header.h"
+
 namespace gazeflow {
 namespace {
 
@@ -22,7 +24,16 @@ uint32_t be32(const unsigned char* p) {
   return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
 }
 
-constexpr uint32_t kMaxSide = 65536;
+// No camera frame comes near these (8K UHD is 33.2 Mpx, 2^25 is 33.6); past them a header is
+// taken for broken. 2^25 pixels of four 64-bit channels (TIFF) are 1 GB, the most a decoder
+// then allocates for the image.
+constexpr uint64_t kMaxSide = 65536;
+constexpr uint64_t kMaxPixels = uint64_t(1) << 25;
+constexpr const char* kTooLarge = "image larger than 65536 px a side or 2^25 pixels";
+
+bool too_large(uint64_t width, uint64_t height) {
+  return width > kMaxSide || height > kMaxSide || width * height > kMaxPixels;
+}
 
 enum class PngKind { kNotPng, kPlain, kColourManaged };
 
@@ -59,9 +70,7 @@ Status decode_png(const std::string& path, const std::vector<unsigned char>& byt
   if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()))
     return fail("not a PNG file");
   // The header's size before allocating it: a 1-kB file may claim 10^12 pixels.
-  if (image.width > kMaxSide || image.height > kMaxSide ||
-      uint64_t(image.width) * image.height > (uint64_t(1) << 28))
-    return fail("image larger than 65536 px a side or 2^28 pixels");
+  if (too_large(image.width, image.height)) return fail(kTooLarge);
   // The file's own channels, colour in OpenCV's BGR order: no compositing, no conversion.
   uint32_t format = image.format & (PNG_FORMAT_FLAG_ALPHA | PNG_FORMAT_FLAG_COLOR);
   if (format & PNG_FORMAT_FLAG_COLOR) format |= PNG_FORMAT_FLAG_BGR;
@@ -112,9 +121,18 @@ Status read_grey_image(const std::string& path, cv::Mat* grey) {
   if (bytes.empty()) return Status::Error(path + ": unreadable image (empty file)");
   if (!known_image_format(bytes))
     return Status::Error(path + ": unreadable image (not a PNG, JPEG, PNM, BMP or TIFF file)");
+  const PngKind png = png_kind(bytes);
+  if (png != PngKind::kPlain) {  // libpng's reader checks the size itself (decode_png)
+    // The size the header declares, before OpenCV allocates it (image_header.h).
+    ImageHeaderSize size;
+    if (!image_header_size(bytes, &size))
+      return Status::Error(path + ": unreadable image (no image size in its header)");
+    if (too_large(size.width, size.height) || size.block_pixels > kMaxPixels)
+      return Status::Error(path + ": unreadable image (" + kTooLarge + ")");
+  }
   cv::Mat img;
   try {
-    if (png_kind(bytes) == PngKind::kPlain) return decode_png(path, bytes, grey);
+    if (png == PngKind::kPlain) return decode_png(path, bytes, grey);
     img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
   } catch (const std::exception&) {  // cv::Exception, also for an allocation that fails
     img.release();

@@ -5,8 +5,13 @@
 #   perf/fuzz/run.sh                  each target for 1,000,000 executions (the full mode)
 #   perf/fuzz/run.sh --runs N         each target for N executions
 #   perf/fuzz/run.sh --smoke SECONDS  each target for SECONDS (CI: --smoke 60)
-#   options: -j N (targets at a time, default 2), --update-corpus (merge the new inputs into
-#            the committed corpora, minimised), --no-build, TARGET... (default: all)
+#   options: -j N (targets at a time, default 2), --seed N (libFuzzer's -seed, default 1;
+#            0 = a new one each run), --update-corpus (merge the new inputs into the committed
+#            corpora, minimised), --no-build, TARGET... (default: all)
+#
+# With a fixed seed a run is reproducible: libFuzzer mutates the same inputs in the same order,
+# so the CI smoke (seed 1, 60 s) repeats the first minute of a full run with seed 1, and a
+# green full run means a green smoke. Exploration: --seed 0, or other seeds.
 #
 # Prints per target the executions, the seconds, the corpus size and the result; exits 1 when
 # any target crashed, leaked, hung, hit a sanitizer report or broke a parser promise. New
@@ -21,6 +26,7 @@ build=${GAZEFLOW_FUZZ_BUILD:-$root/build-fuzz}
 work=${GAZEFLOW_FUZZ_WORK:-$build/work}
 
 runs=1000000
+seed=1
 seconds=
 jobs=2
 update=0
@@ -30,10 +36,11 @@ while [ $# -gt 0 ]; do
   case $1 in
     --smoke) seconds=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
     -j) jobs=$2; shift 2 ;;
     --update-corpus) update=1; shift ;;
     --no-build) do_build=0; shift ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "run.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -65,7 +72,7 @@ run_one() {
   local name=$1 dir=$work/$1
   mkdir -p "$dir/corpus" "$dir/artifacts"
   local args=(-artifact_prefix="$dir/artifacts/" -timeout=10 -rss_limit_mb=2048
-              -max_len=8192 -print_final_stats=1 -close_fd_mask=1)
+              -max_len=8192 -print_final_stats=1 -close_fd_mask=1 -seed="$seed")
   [ -f "$here/$name.dict" ] && args+=(-dict="$here/$name.dict")
   if [ -n "$seconds" ]; then args+=(-max_total_time="$seconds"); else args+=(-runs="$runs"); fi
   local seeds=()

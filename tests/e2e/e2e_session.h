@@ -24,6 +24,7 @@ struct E2eRun {
   TrackerStats stats;
   std::vector<PoseRow> poses;
   std::vector<TruthRow> truth;  // poses[i] and truth[i] are one frame
+  int max_model_features = 0;   // the most features the model held after any frame
 };
 
 // Renders frames [first, last) of the session `so` and tracks them from `first` on; `alter`
@@ -60,6 +61,8 @@ inline E2eRun run_frames(const SimOptions& so, int first, int last, TrackerOptio
     s = tracker->finish(frame, *kernel, req, res, &r);
     EXPECT_TRUE(s.ok()) << s.message();
     run.poses.push_back(to_pose_row(r));
+    if (const FaceModel* m = tracker->model())
+      run.max_model_features = std::max(run.max_model_features, static_cast<int>(m->features.size()));
   }
   run.stats = tracker->stats();
   s = evaluate_rows(run.truth, run.poses, run.stats.init_frame, EvalOptions{}, &run.report);

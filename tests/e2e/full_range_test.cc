@@ -22,6 +22,23 @@ TEST(FullRange, YawSweepToNinetyAndBackWithOneModel) {
   EXPECT_LT(r.report.frontal_return.mean_err_deg, 0.27);  // 0.18 (14 frames)
 }
 
+// The model's bound (extension.max_features): set below what the sweep builds, the extension
+// features least recently used leave it, and the sweep is still tracked to 90 deg and back.
+TEST(FullRange, YawSweepWithinAModelBound) {
+  TrackerOptions o;
+  o.extension.max_features = 150;
+  const E2eRun r = run_scenario("yaw_sweep", 12, 360, o);
+  std::printf("features at most %d, at the end %d, evicted %d, extensions %d\n",
+              r.max_model_features, r.stats.features, r.stats.evicted, r.stats.extensions);
+  EXPECT_LE(r.max_model_features, o.extension.max_features);  // 204 unbounded
+  EXPECT_GT(r.stats.evicted, 0);                               // 54
+  EXPECT_EQ(r.stats.models_built, 1);
+  EXPECT_EQ(r.stats.losses, 0);
+  EXPECT_GE(r.report.success_rate, 0.99);
+  EXPECT_LT(bin_error(r.report.yaw, "[45,90]"), 1.44);          // 0.96, as unbounded
+  EXPECT_LT(r.report.frontal_return.mean_err_deg, 0.42);       // 0.28 (0.18 unbounded)
+}
+
 TEST(FullRange, PitchToFortyFiveWithOneModel) {
   const E2eRun r = run_scenario("pitch_wide", 15, 450);
   EXPECT_EQ(r.stats.init_frame, 0);

@@ -104,5 +104,34 @@ TEST(FaceModel, KeyframesAndInitialPose) {
   EXPECT_TRUE(m.landmarks.empty());
 }
 
+TEST(FaceModel, RemovingAFeatureTakesItsObservationsAndEmptiedKeyframes) {
+  FaceModel m;
+  const int a = m.add_feature(feature_at(m, 0)), b = m.add_feature(feature_at(m, 30)),
+            c = m.add_feature(feature_at(m, 50));
+  Keyframe k0, k1, k2;
+  k0.observations = {{a, Camera::kRight, {1, 1}}, {b, Camera::kRight, {2, 2}}};  // creation
+  k1.observations = {{b, Camera::kRight, {3, 3}}, {b, Camera::kLeft, {4, 4}}};
+  k2.observations = {{b, Camera::kLeft, {5, 5}}, {c, Camera::kLeft, {6, 6}}};
+  m.add_keyframe(k0);
+  const int id1 = m.add_keyframe(k1), id2 = m.add_keyframe(k2);
+  EXPECT_TRUE(m.remove_feature(b));
+  EXPECT_FALSE(m.remove_feature(b));
+  EXPECT_EQ(m.find_feature(b), nullptr);
+  ASSERT_NE(m.find_feature(c), nullptr);  // the lookup still works after an erase
+  ASSERT_EQ(m.keyframes.size(), 2u);      // k1 had only b
+  EXPECT_EQ(m.keyframes[0].observations.size(), 1u);
+  EXPECT_EQ(m.keyframes[1].id, id2);
+  ASSERT_EQ(m.keyframes[1].observations.size(), 1u);
+  EXPECT_EQ(m.keyframes[1].observations[0].feature_id, c);
+  // The creation keyframe stays even when emptied: it fixes BA's gauge (§5.4.2).
+  EXPECT_TRUE(m.remove_feature(a));
+  EXPECT_TRUE(m.remove_feature(c));
+  ASSERT_EQ(m.keyframes.size(), 1u);
+  EXPECT_EQ(m.keyframes[0].id, 0);
+  EXPECT_FALSE(m.remove_keyframe(0));
+  EXPECT_FALSE(m.remove_keyframe(id1));
+  EXPECT_EQ(m.add_feature(feature_at(m, 10)), c + 1);  // ids are never reused
+}
+
 }  // namespace
 }  // namespace gazeflow

@@ -49,15 +49,21 @@ Turn make_turn(int turn_frame, NccKernel& kernel) {
   return t;
 }
 
+// The tracker's extender for the turn's model.
+ModelExtender default_extender(const Turn& t) {
+  const TrackerOptions to;
+  ModelExtender ext(t.sim->rig(), to.extension,
+                    {to.extension_stereo_sizes, to.stereo_threshold, 61});
+  ext.reset(t.model);
+  return ext;
+}
+
 TEST(ModelExtender, NewPointsLieOnTheExposedSideAboutAMillimetreFromTheSurface) {
   auto kernel = make_ncc_kernel_cpu();
   Turn t = make_turn(90, *kernel);  // yaw ~61 deg
   ASSERT_FALSE(t.model.features.empty());
   const size_t before = t.model.features.size();
-  const TrackerOptions to;
-  ModelExtender ext(t.sim->rig(), to.extension,
-                    {to.extension_stereo_sizes, to.stereo_threshold, 61});
-  ext.reset(t.model);
+  ModelExtender ext = default_extender(t);
   ExtensionReport report;
   ASSERT_TRUE(ext.extend(t.frame, t.pose, *kernel, &t.model, &report).ok());
   std::printf("corners %d matched %d rejected by shape %d added %zu\n", report.corners,
@@ -133,6 +139,30 @@ TEST(ModelExtender, TriggersOnFewTrackedFeaturesOnceAView) {
   EXPECT_FALSE(ext.wants_extension(m.initial_pose(), few, 0.5));  // the creation view
   o.enabled = false;
   EXPECT_FALSE(ModelExtender(rig, o, {}).wants_extension(turned, few, 0.5));
+}
+
+TEST(ModelExtender, AViewWhoseFeaturesAllLeftMayBeExtendedAgain) {
+  auto kernel = make_ncc_kernel_cpu();
+  Turn t = make_turn(90, *kernel);
+  ModelExtender ext = default_extender(t);
+  ExtensionReport report;
+  ASSERT_TRUE(ext.extend(t.frame, t.pose, *kernel, &t.model, &report).ok());
+  ASSERT_GE(report.new_ids.size(), 2u);
+  EXPECT_EQ(ext.extensions(), 1);
+  EXPECT_EQ(ext.views(), 2);
+  const int few[2] = {5, 5};
+  EXPECT_FALSE(ext.wants_extension(t.pose, few, 0.5));  // extended from this view already
+  const std::vector<int> all = report.new_ids;
+  const std::vector<int> but_one(all.begin() + 1, all.end());
+  EXPECT_TRUE(ext.forget(but_one).empty());
+  EXPECT_FALSE(ext.wants_extension(t.pose, few, 0.5));  // one of its features is left
+  EXPECT_EQ(ext.forget(std::vector<int>{all[0]}), (std::vector<int>{report.keyframe}));
+  EXPECT_EQ(ext.views(), 1);
+  EXPECT_TRUE(ext.wants_extension(t.pose, few, 0.5));
+  EXPECT_EQ(ext.extensions(), 1);  // a count of extensions made, not of views kept
+  // The creation view is never forgotten.
+  EXPECT_TRUE(ext.forget(std::vector<int>{0, 1, 2}).empty());
+  EXPECT_FALSE(ext.wants_extension(t.model.initial_pose(), few, 0.5));
 }
 
 }  // namespace
