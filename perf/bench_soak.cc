@@ -47,13 +47,14 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: bench_soak [--minutes M] [--fps F] [--seed N] [--sample-every N] [--in-flight N]\n"
-    "                  [--render-threads N] [--out FILE.json]\n"
+    "                  [--render-threads N] [--max-features N] [--out FILE.json]\n"
     "  --minutes M       simulated minutes of the `soak` scenario (default 60, at most 60)\n"
     "  --fps F           camera frame rate (default 30)\n"
     "  --seed N          simulator seed (default 1)\n"
     "  --sample-every N  RSS / atlas / model sample every N frames (default 300)\n"
     "  --in-flight N     frames between source and sink, as `gazeflow run --in-flight` (4)\n"
     "  --render-threads N  simulators rendering ahead in parallel (default 1; frames identical)\n"
+    "  --max-features N  the model's bound, extension.max_features (default: the engine's)\n"
     "  --out FILE.json   also write the result there (nothing is written without it)\n"
     "Renders the frames in memory, tracks them with the session graph and FaceTracker on the\n"
     "CPU backend (the `gazeflow run` defaults), prints progress on stderr and the JSON result\n"
@@ -66,6 +67,7 @@ struct Args {
   int sample_every = 300;
   int in_flight = 4;
   int render_threads = 1;
+  int max_features = 0;  // 0: the engine's default
   std::string out;
 };
 
@@ -100,6 +102,8 @@ int parse_args(int argc, char** argv, Args* a) {
     else if (k == "--in-flight" && x >= 1 && x <= 64 && x == std::floor(x)) a->in_flight = static_cast<int>(x);
     else if (k == "--render-threads" && x >= 1 && x <= 64 && x == std::floor(x))
       a->render_threads = static_cast<int>(x);
+    else if (k == "--max-features" && x >= 1 && x <= 1e6 && x == std::floor(x))
+      a->max_features = static_cast<int>(x);
     else {
       std::fprintf(stderr, "bench_soak: bad option or value: %s %s\n%s", k.c_str(), v.c_str(), kUsage);
       return 2;
@@ -850,6 +854,7 @@ int run(const Args& args) {
   std::fprintf(stderr, "%s\n", kernels.log.c_str());
   TrackerOptions tracker = tracker_options(ro);
   tracker.gaze.zones = sim->zones();  // the session's zones.yml would be the default cabin
+  if (args.max_features > 0) tracker.extension.max_features = args.max_features;
   CountingKernel counting(*kernels.ncc);
   LockedProjectionKernel projections(*kernels.projections);
   std::unique_ptr<TrackerProcessor> processor;
