@@ -112,7 +112,7 @@ ModelExtender::ModelExtender(const StereoRig& rig, const ModelExtensionOptions& 
     : rig_(rig), options_(options), stereo_(stereo) {}
 
 void ModelExtender::reset(const FaceModel& model) {
-  views_.assign(1, View{model.initial_pose().R, {}, false});
+  views_.assign(1, View{model.initial_pose().R, {}, -1});
   extensions_ = 0;
 }
 
@@ -123,8 +123,8 @@ std::vector<int> ModelExtender::forget(std::span<const int> feature_ids) {
     std::erase_if(ids, [&](int id) {
       return std::find(feature_ids.begin(), feature_ids.end(), id) != feature_ids.end();
     });
-    if (!views_[v].added || !ids.empty()) continue;
-    if (views_[v].keyframe >= 0) keyframes.push_back(views_[v].keyframe);
+    if (views_[v].keyframe < 0 || !ids.empty()) continue;
+    keyframes.push_back(views_[v].keyframe);
     views_.erase(views_.begin() + v);
   }
   return keyframes;
@@ -143,7 +143,7 @@ bool ModelExtender::wants_extension(const Pose& pose, const int tracked_inliers[
 Status ModelExtender::extend(const StereoFrame& frame, const Pose& pose, NccKernel& kernel,
                              FaceModel* model, ExtensionReport* report) {
   *report = ExtensionReport{};
-  views_.push_back(View{pose.R, {}, false});  // tried from here: not again at every frame
+  views_.push_back(View{pose.R, {}, -1});  // tried from here: not again at every frame
   ++extensions_;
   const Region region = search_region(rig_, *model, pose, options_);
   if (region.empty() || region.box[0].area() == 0 || region.box[1].area() == 0) return Status::Ok();
@@ -277,7 +277,6 @@ Status ModelExtender::extend(const StereoFrame& frame, const Pose& pose, NccKern
     k.observations.push_back({id, Camera::kLeft, c.match->dst});
   }
   views_.back().ids = report->new_ids;
-  views_.back().added = !report->new_ids.empty();
   views_.back().keyframe = report->keyframe;
   return Status::Ok();
 }

@@ -115,8 +115,7 @@ class ModelExtender {
   struct View {
     cv::Matx33d R;          // the rotation of the creation or of an extension
     std::vector<int> ids;   // the features it added that are still in the model
-    int keyframe = -1;      // the keyframe holding their first observations
-    bool added = false;     // it added any
+    int keyframe = -1;      // the keyframe holding their first observations; -1: added none
   };
   StereoRig rig_;
   ModelExtensionOptions options_;
