@@ -55,8 +55,8 @@ struct ModelExtensionOptions {
   double max_reprojection_px = 2.0;
   double min_point_separation_mm = 4;
   int max_new_features = 40;  // per extension (the best-correlating ones)
-  // The model's bound: past it, the extension features least recently used by the pose leave
-  // (engine/track/feature_usage.h), so that an hour of turns cannot grow the model, its
+  // The model's bound: past it, the extension features that duplicate others' surface points
+  // leave (engine/track/feature_usage.h), so that an hour of turns cannot grow the model, its
   // textures and BA without limit. 300 is about 1.5x what the ±90° yaw sweep builds (204);
   // the soak's hour of turns, bends and re-entries grew past 500 unbounded (docs/soak.md).
   int max_features = 300;

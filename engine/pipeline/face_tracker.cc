@@ -234,7 +234,7 @@ Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
   }
   ba_->after_frame(frame.index, diagnostics_.used, pose,
                    diagnostics_.extended ? diagnostics_.extension.keyframe : -1, &model_);
-  // The model's bound: the extension features the pose has used least recently leave (after
+  // The model's bound: the extension features most crowded by others leave (after
   // BA took this frame's observations, so that none of a removed feature stays behind).
   if (diagnostics_.extended) {
     const std::vector<int> out = usage_.over_budget(

@@ -2,6 +2,8 @@
 #include "engine/track/feature_usage.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <limits>
 #include <tuple>
 
 namespace gazeflow {
@@ -42,18 +44,46 @@ std::vector<int> FeatureUsage::over_budget(const FaceModel& model, int max_featu
                                            std::span<const int> keep) const {
   const int excess = static_cast<int>(model.features.size()) - max_features;
   if (excess <= 0) return {};
-  // (not demoted, last use, frames used, id): the smallest leave first.
-  std::vector<std::tuple<bool, int, int, int>> candidates;
-  for (const Feature& f : model.features) {
+  struct Candidate {
+    int index;  // into model.features
+    bool kept;  // not demoted
+    int last;   // last use, at least its creation
+    int frames;
+    int id;
+  };
+  std::vector<Candidate> candidates;
+  for (size_t i = 0; i < model.features.size(); ++i) {
+    const Feature& f = model.features[i];
     if (f.provenance.origin != FeatureOrigin::kExtension) continue;
     if (std::find(keep.begin(), keep.end(), f.id) != keep.end()) continue;
-    const int last = std::max(last_used(f.id), f.provenance.frame);
-    candidates.emplace_back(!demoted(f.id), last, frames_used(f.id), f.id);
+    candidates.push_back({static_cast<int>(i), !demoted(f.id),
+                          std::max(last_used(f.id), f.provenance.frame), frames_used(f.id), f.id});
   }
-  std::sort(candidates.begin(), candidates.end());
+  // One at a time, so that a removal changes its neighbours' spacing: the candidate with the
+  // smallest key (not demoted, distance to its nearest remaining feature, last use, frames,
+  // id) leaves. The two of a close pair share the distance, so the less used of them goes.
+  std::vector<char> present(model.features.size(), 1);
   std::vector<int> out;
-  for (size_t i = 0; i < candidates.size() && static_cast<int>(out.size()) < excess; ++i)
-    out.push_back(std::get<3>(candidates[i]));
+  while (static_cast<int>(out.size()) < excess && !candidates.empty()) {
+    size_t worst = 0;
+    std::tuple<bool, double, int, int, int> worst_key;
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      const Candidate& k = candidates[c];
+      const cv::Vec3d& p = model.features[k.index].position;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (size_t j = 0; j < model.features.size(); ++j)
+        if (present[j] && static_cast<int>(j) != k.index)
+          nearest = std::min(nearest, cv::norm(model.features[j].position - p));
+      const auto key = std::make_tuple(k.kept, nearest, k.last, k.frames, k.id);
+      if (c == 0 || key < worst_key) {
+        worst = c;
+        worst_key = key;
+      }
+    }
+    present[candidates[worst].index] = 0;
+    out.push_back(candidates[worst].id);
+    candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(worst));
+  }
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -23,7 +23,7 @@ TEST(FullRange, YawSweepToNinetyAndBackWithOneModel) {
 }
 
 // The model's bound (extension.max_features): set below what the sweep builds, the extension
-// features least recently used leave it, and the sweep is still tracked to 90 deg and back.
+// features most crowded by others leave it, and the sweep is still tracked to 90 deg and back.
 TEST(FullRange, YawSweepWithinAModelBound) {
   TrackerOptions o;
   o.extension.max_features = 150;
@@ -35,8 +35,8 @@ TEST(FullRange, YawSweepWithinAModelBound) {
   EXPECT_EQ(r.stats.models_built, 1);
   EXPECT_EQ(r.stats.losses, 0);
   EXPECT_GE(r.report.success_rate, 0.99);
-  EXPECT_LT(bin_error(r.report.yaw, "[45,90]"), 1.44);          // 0.96, as unbounded
-  EXPECT_LT(r.report.frontal_return.mean_err_deg, 0.42);       // 0.28 (0.18 unbounded)
+  EXPECT_LT(bin_error(r.report.yaw, "[45,90]"), 1.44);          // 0.95 (0.96 unbounded)
+  EXPECT_LT(r.report.frontal_return.mean_err_deg, 0.36);       // 0.24 (0.18 unbounded)
 }
 
 TEST(FullRange, PitchToFortyFiveWithOneModel) {

@@ -1,6 +1,6 @@
 // FeatureUsage: the pose's inliers are recorded per feature, and an over-full model gives up
-// its demoted, then least recently used extension features — never creation features, never
-// the ones just added, exactly as many as it is over.
+// its demoted, then its most crowded extension features (of a close pair the less used) —
+// never creation features, never the ones just added, exactly as many as it is over.
 #include "engine/track/feature_usage.h"
 
 #include <gtest/gtest.h>
@@ -93,6 +93,29 @@ TEST(FeatureUsage, TiesGoToTheLeastUsedThenTheOldest) {
   use(u, 8, {3}, {0});
   use(u, 8, {2}, {1});  // 2 is now the more recent
   EXPECT_EQ(u.over_budget(m, 1, kNoneDemoted, {}), (std::vector<int>{0, 1, 3}));
+}
+
+TEST(FeatureUsage, CrowdedFeaturesLeaveBeforeIsolatedOnes) {
+  // Creation 0 at the origin; extensions 1 (2 mm from 0), 2 and 3 (5 mm apart, far from 0),
+  // 4 alone on the other side of the head and never used since its creation.
+  FaceModel m = model_with(1, {10, 10, 10, 10});
+  m.features[1].position = {2, 0, 0};
+  m.features[2].position = {0, 60, 0};
+  m.features[3].position = {0, 65, 0};
+  m.features[4].position = {0, 0, -120};
+  FeatureUsage u;
+  use(u, 100, {1, 2}, {1, 1});
+  use(u, 50, {3}, {1});
+  // 1 duplicates the creation feature, however recently it was used.
+  EXPECT_EQ(u.over_budget(m, 4, kNoneDemoted, {}), (std::vector<int>{1}));
+  // Then 2 and 3 are the closest pair: 3, used less recently, leaves; 4 stays.
+  EXPECT_EQ(u.over_budget(m, 3, kNoneDemoted, {}), (std::vector<int>{1, 3}));
+  // With 1 kept, the pair 2-3 goes first; then 2, now 60 mm from 0, before 4 (120 mm).
+  const std::vector<int> keep{1};
+  EXPECT_EQ(u.over_budget(m, 4, kNoneDemoted, keep), (std::vector<int>{3}));
+  EXPECT_EQ(u.over_budget(m, 3, kNoneDemoted, keep), (std::vector<int>{2, 3}));
+  // A demoted feature still leaves first, however isolated.
+  EXPECT_EQ(u.over_budget(m, 4, [](int id) { return id == 4; }, {}), (std::vector<int>{4}));
 }
 
 }  // namespace
