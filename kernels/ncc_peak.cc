@@ -13,21 +13,20 @@ cv::Rect clip_ncc_window(const cv::Rect& window, const cv::Size& image, int half
   return window & valid;
 }
 
-namespace {
-
-// Vertex offset of the parabola through (-1, a), (0, b), (1, c), in [-0.5, 0.5].
-float parabola_offset(float a, float b, float c) {
+float ncc_parabola_offset(float a, float b, float c) {
   const float den = a - 2 * b + c;
   if (!(den < 0)) return 0;  // not a strict maximum (flat or degenerate)
   return std::clamp(0.5f * (a - c) / den, -0.5f, 0.5f);
 }
 
+namespace {
+
 // Sub-pixel position, in image coordinates, of the candidate (px, py) of map m (W x H).
 cv::Point2f refine(const float* m, const cv::Rect& w, int px, int py) {
   const int W = w.width, H = w.height, i = py * W + px;
   float dx = 0, dy = 0;
-  if (px > 0 && px < W - 1) dx = parabola_offset(m[i - 1], m[i], m[i + 1]);
-  if (py > 0 && py < H - 1) dy = parabola_offset(m[i - W], m[i], m[i + W]);
+  if (px > 0 && px < W - 1) dx = ncc_parabola_offset(m[i - 1], m[i], m[i + 1]);
+  if (py > 0 && py < H - 1) dy = ncc_parabola_offset(m[i - W], m[i], m[i + W]);
   return {(w.x + px) + dx, (w.y + py) + dy};
 }
 

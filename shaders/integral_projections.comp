@@ -9,7 +9,7 @@ layout(local_size_x_id = 0) in;
 
 struct Job {
   ivec4 rect;  // clipped to the image, never empty
-  uvec4 info;  // first byte of the image, image width, first float of the output, unused
+  uvec4 info;  // first byte of the image, its row pitch (bytes), first float of the output, unused
 };
 
 layout(std430, binding = 0) readonly buffer Images { uint images[]; };

@@ -21,23 +21,29 @@ Status pack_images(std::span<const cv::Mat> images, const std::vector<bool>& use
   for (size_t i = 0; i < images.size(); ++i) {
     if (!used[i]) continue;
     (*offsets)[i] = static_cast<uint32_t>(total);
-    total += (static_cast<uint64_t>(images[i].total()) + 3) & ~uint64_t{3};
-    if (total > UINT32_MAX) return Status::Error("images of one run exceed 4 GiB");
+    total += uint64_t(packed_pitch(images[i].cols)) * images[i].rows;
+    if (total + kImagePadBytes > UINT32_MAX) return Status::Error("images of one run exceed 4 GiB");
   }
+  total += kImagePadBytes;
   *bytes = total;
-  Status s = buffer->reserve(std::max<uint64_t>(total, 4));
+  Status s = buffer->reserve(total);
   if (!s.ok()) return s;
   auto* dst = static_cast<uint8_t*>(buffer->host());
   for (size_t i = 0; i < images.size(); ++i) {
     if (!used[i]) continue;
     const cv::Mat& m = images[i];
+    const uint32_t pitch = packed_pitch(m.cols);
     uint8_t* out = dst + (*offsets)[i];
-    if (m.isContinuous()) {
+    if (m.isContinuous() && pitch == static_cast<uint32_t>(m.cols)) {
       std::memcpy(out, m.data, m.total());
     } else {
-      for (int y = 0; y < m.rows; ++y) std::memcpy(out + size_t(y) * m.cols, m.ptr(y), m.cols);
+      for (int y = 0; y < m.rows; ++y) {
+        std::memcpy(out + size_t(y) * pitch, m.ptr(y), m.cols);
+        std::memset(out + size_t(y) * pitch + m.cols, 0, pitch - m.cols);
+      }
     }
   }
+  std::memset(dst + total - kImagePadBytes, 0, kImagePadBytes);
   return Status::Ok();
 }
 

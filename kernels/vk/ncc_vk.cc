@@ -1,5 +1,6 @@
 // Vulkan multisize ZNCC (thesis §4.1.2, eq. 4.7-4.9): the whole batch of jobs is scored by
-// one dispatch; the peak analysis runs on the host with the same code as the CPU backend.
+// one dispatch and its peaks found by a second (eq. 4.8), in one submission; the host fits
+// the sub-pixel parabolas from the values the peak records carry (kernels/vk/peak_record.h).
 #include "kernels/vk/ncc_vk.h"
 
 #include <algorithm>
@@ -7,19 +8,23 @@
 
 #include "kernels/ncc_peak.h"
 #include "kernels/vk/image_pack.h"
+#include "kernels/vk/peak_record.h"
 
 namespace gazeflow::vk {
 namespace {
 
-// Workgroup tile of candidate centres and patch rows staged per pass (spec constants
-// 0-2 of ncc_multisize.comp). 8x8 keeps idle invocations low on both the tracking
-// windows (33x33) and the stereo strips (7 rows).
-constexpr uint32_t kTileX = 8, kTileY = 8, kChunk = 16;
+// Invocations per workgroup and adjacent candidates per invocation (spec constants 0-1 of
+// ncc_multisize.comp). A tile is one job's rows [y0, y0 + kGroup / gx) of strips; gx strips
+// of kStrip candidates cover the window's width (33 -> 5 strips, 12 rows; 256 -> 32, 2 rows).
+constexpr uint32_t kGroup = 64, kStrip = 8;
+// Invocations of a peak workgroup (one per job; spec constant 0 of ncc_peaks.comp).
+constexpr uint32_t kPeakGroup = 64;
+// Integer sums stay exact up to this patch side (255^2 * 255^2 < 2^32).
 constexpr uint32_t kPatchCap = 255;
 
 // Mirrors `struct Job` of ncc_multisize.comp (std430: 6 x 16 bytes).
 struct GpuJob {
-  uint32_t image[4];   // first byte, width, height, first texture byte
+  uint32_t image[4];   // first byte, row pitch, height, first texture byte
   uint32_t shape[4];   // S, K, first output float, unused
   int32_t window[4];   // x, y, w, h
   uint32_t sizes[4];
@@ -38,20 +43,18 @@ NccKernelVk::NccKernelVk(std::shared_ptr<Device> device)
       device_atlas_(device, StagedBuffer::Direction::kUpload),
       jobs_(device, StagedBuffer::Direction::kUpload),
       tiles_(device, StagedBuffer::Direction::kUpload),
-      maps_(device, StagedBuffer::Direction::kDownload) {}
+      maps_(device, StagedBuffer::Direction::kDownload),
+      records_(device, StagedBuffer::Direction::kDownload) {}
 
 Status NccKernelVk::create(std::shared_ptr<Device> device, std::unique_ptr<NccKernelVk>* out) {
   auto k = std::unique_ptr<NccKernelVk>(new NccKernelVk(device));
-  // Shared memory: (kTileY + kChunk - 1) x (kTileX + M - 1) image words + kChunk x M
-  // texture words; M, the largest patch side, is what the device limit leaves.
-  const int64_t limit_words = device->limits().maxComputeSharedMemorySize / 4;
-  const int64_t img_rows = kTileY + kChunk - 1;
-  const int64_t m = (limit_words - img_rows * (kTileX - 1)) / (img_rows + kChunk);
-  k->max_patch_ = static_cast<int>(std::min<int64_t>(m, kPatchCap));
-  if (k->max_patch_ % 2 == 0) --k->max_patch_;
-  if (k->max_patch_ < 3) return Status::Error(device->info().name + ": too little shared memory for NCC");
-  const uint32_t spec[] = {kTileX, kTileY, kChunk, static_cast<uint32_t>(k->max_patch_)};
+  // No shared memory: the patch side is bounded only by exact integer sums.
+  k->max_patch_ = static_cast<int>(kPatchCap);
+  const uint32_t spec[] = {kGroup, kStrip};
   Status s = ComputePipeline::create(device, "ncc_multisize", 5, sizeof(uint32_t), spec, &k->pipeline_);
+  if (!s.ok()) return s;
+  const uint32_t peak_spec[] = {kPeakGroup, static_cast<uint32_t>(kNccSizePeakRadius)};
+  s = ComputePipeline::create(device, "ncc_peaks", 3, sizeof(uint32_t), peak_spec, &k->peaks_);
   if (!s.ok()) return s;
   s = Sequence::create(device, &k->sequence_);
   if (!s.ok()) return s;
@@ -190,7 +193,7 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
     if (r.window.empty()) continue;
 
     GpuJob g{};
-    g.image[1] = static_cast<uint32_t>(img.cols);
+    g.image[1] = packed_pitch(img.cols);
     g.image[2] = static_cast<uint32_t>(img.rows);
     g.image[3] = t.offset;
     g.shape[0] = static_cast<uint32_t>(e.side);
@@ -206,9 +209,11 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
       g.var_t[k] = t.var_t[k];
     }
     const uint32_t index = static_cast<uint32_t>(gpu.size());
-    for (int y = 0; y < r.window.height; y += kTileY)
-      for (int x = 0; x < r.window.width; x += kTileX)
-        tiles.push_back({index, static_cast<uint32_t>(x), static_cast<uint32_t>(y), 0});
+    const uint32_t gx = std::min<uint32_t>((r.window.width + kStrip - 1) / kStrip, kGroup);
+    const uint32_t rows = kGroup / gx;
+    for (uint32_t y = 0; y < uint32_t(r.window.height); y += rows)
+      for (uint32_t x = 0; x < uint32_t(r.window.width); x += gx * kStrip)
+        tiles.push_back({index, x, y, gx});
     out_floats += uint64_t(1 + K) * r.window.area();
     used[job.image] = true;
     gpu_of[i] = static_cast<int>(index);
@@ -233,6 +238,8 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
   s = jobs_.reserve(job_bytes);
   if (s.ok()) s = tiles_.reserve(tile_bytes);
   if (s.ok()) s = maps_.reserve(out_floats * 4);
+  const uint64_t record_bytes = gpu.size() * sizeof(PeakRecord);
+  if (s.ok()) s = records_.reserve(record_bytes);
   if (s.ok()) s = sync_atlas();
   if (!s.ok()) return s;
   std::memcpy(jobs_.host(), gpu.data(), job_bytes);
@@ -244,6 +251,11 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
                                 {tiles_.device_buffer(), tiles_.capacity()},
                                 {maps_.device_buffer(), maps_.capacity()}};
   pipeline_->bind(ranges);
+  const BufferRange peak_ranges[] = {{jobs_.device_buffer(), jobs_.capacity()},
+                                     {maps_.device_buffer(), maps_.capacity()},
+                                     {records_.device_buffer(), records_.capacity()}};
+  peaks_->bind(peak_ranges);
+  const bool want_maps = maps && (options.want_maps || options.want_size_maps);
 
   // One command buffer: uploads, one dispatch, download.
   s = sequence_->begin();
@@ -262,16 +274,23 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
   const uint32_t n_tiles = static_cast<uint32_t>(tiles.size());
   pipeline_->record(cmd, &n_tiles, n_tiles);
-  if (!maps_.unified()) {
+  sequence_->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  const uint32_t n_jobs = static_cast<uint32_t>(gpu.size());
+  peaks_->record(cmd, &n_jobs, n_jobs);
+  // Only the records come back, and the maps when a caller asked for them.
+  const bool staged = !records_.unified() || (want_maps && !maps_.unified());
+  if (staged) {
     sequence_->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                        VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-    maps_.record_download(cmd, out_floats * 4);
-    sequence_->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-  } else {
-    sequence_->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+    if (!records_.unified()) records_.record_download(cmd, record_bytes);
+    if (want_maps && !maps_.unified()) maps_.record_download(cmd, out_floats * 4);
   }
+  sequence_->barrier(staged ? VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT
+                            : VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                     staged ? VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT
+                            : VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   s = sequence_->submit_and_wait();
   if (!s.ok()) return s;
   if (!dirty_.empty()) {
@@ -281,20 +300,23 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
   dirty_.clear();
   atlas_all_dirty_ = false;
 
-  // Peak analysis on the host, shared with the CPU backend (ncc_peak.h).
+  bytes_downloaded_ = record_bytes + (want_maps ? out_floats * 4 : 0);
+
+  // The device's peaks, fitted on the host (peak_record.h).
+  const auto* records = static_cast<const PeakRecord*>(records_.host());
   const float* out = static_cast<const float*>(maps_.host());
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (gpu_of[i] < 0) continue;
     const GpuJob& g = gpu[gpu_of[i]];
     NccResult& r = results[i];
     const int K = static_cast<int>(g.shape[1]);
+    result_from_record(records[gpu_of[i]], r.window, K, &r);
+    r.valid = true;
+    if (!want_maps) continue;
     const size_t plane = size_t(r.window.area());
     const float* combined = out + g.shape[2];
     std::array<const float*, kMaxNccSizes> per_size{};
     for (int k = 0; k < K; ++k) per_size[k] = combined + (k + 1) * plane;
-    analyse_ncc_peak(combined, std::span<const float* const>(per_size.data(), K), r.window, &r);
-    r.valid = true;
-    if (!maps) continue;
     const cv::Size shape = r.window.size();
     if (options.want_maps)
       maps->combined[i] = cv::Mat(shape, CV_32F, const_cast<float*>(combined)).clone();

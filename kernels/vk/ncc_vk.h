@@ -1,5 +1,7 @@
-// The Vulkan NccKernel: a device-resident texture atlas and one submission per batch
-// (shaders/ncc_multisize.comp). Exposed for tests that inspect the atlas upload path.
+// The Vulkan NccKernel: a device-resident texture atlas and one submission per batch: the
+// maps (shaders/ncc_multisize.comp), then their peaks (shaders/ncc_peaks.comp), of which
+// only the peak records come back unless a caller asks for the maps. Exposed for tests that
+// inspect the atlas upload path and the bytes read back.
 #pragma once
 #include <array>
 #include <memory>
@@ -28,6 +30,8 @@ class NccKernelVk final : public NccKernel {
   // Debug accessors: runs that copied atlas data to the device, and the bytes copied.
   int atlas_uploads() const { return atlas_uploads_; }
   uint64_t atlas_bytes_uploaded() const { return atlas_bytes_uploaded_; }
+  // Bytes the last run read back from the device (peak records, and maps when asked).
+  uint64_t bytes_downloaded() const { return bytes_downloaded_; }
   // Largest patch side the shared-memory tiles of this device hold.
   int max_patch() const { return max_patch_; }
 
@@ -49,9 +53,9 @@ class NccKernelVk final : public NccKernel {
   Status sync_atlas();
 
   std::shared_ptr<Device> device_;
-  std::unique_ptr<ComputePipeline> pipeline_;
+  std::unique_ptr<ComputePipeline> pipeline_, peaks_;
   std::unique_ptr<Sequence> sequence_;
-  StagedBuffer images_, device_atlas_, jobs_, tiles_, maps_;
+  StagedBuffer images_, device_atlas_, jobs_, tiles_, maps_, records_;
   int max_patch_ = 0;
 
   NccAtlas atlas_;                   // validation and ids, shared with the CPU backend
@@ -61,6 +65,7 @@ class NccKernelVk final : public NccKernel {
   bool atlas_all_dirty_ = false;
   int atlas_uploads_ = 0;
   uint64_t atlas_bytes_uploaded_ = 0;
+  uint64_t bytes_downloaded_ = 0;
 };
 
 }  // namespace gazeflow::vk

@@ -66,7 +66,7 @@ Status ProjectionKernelVk::run(std::span<const cv::Mat> images,
       continue;
     }
     GpuJob g{{r.rect.x, r.rect.y, r.rect.width, r.rect.height},
-             {0, static_cast<uint32_t>(img.cols), static_cast<uint32_t>(out_floats), 0}};
+             {0, packed_pitch(img.cols), static_cast<uint32_t>(out_floats), 0}};
     out_floats += uint64_t(r.rect.width) + r.rect.height;
     used[job.image] = true;
     gpu_of[i] = static_cast<int>(gpu.size());

@@ -79,6 +79,22 @@ TEST_P(BackendTest, MatchesOpenCvOnPhotoWithFourSizes) {
   expect_matches_reference(ncc(), c);
 }
 
+// Widths that are not a multiple of 4 (the Vulkan path pads rows to a word pitch), windows
+// of every width from 1 to 70 (partial strips of candidates) and windows on the image edges.
+TEST_P(BackendTest, MatchesOpenCvOnOddWidthsAndEveryWindowWidth) {
+  Case c = make_case({random_image(333, 217, 3), random_image(301, 221, 4)}, {21, 41, 61}, 1,
+                     9, 9, 5);
+  c.jobs.clear();
+  std::mt19937 rng(11);
+  for (int w = 1; w <= 70; ++w) {
+    std::uniform_int_distribution<int> ux(0, 333 - w), uy(0, 217 - 5);
+    c.jobs.push_back({w % 2, 0, cv::Rect(ux(rng), uy(rng), w, 1 + w % 5)});
+  }
+  c.jobs.push_back({1, 0, cv::Rect(301 - 31 - 10, 221 - 31 - 3, 40, 12)});  // bottom right
+  c.jobs.push_back({0, 0, cv::Rect(0, 0, 50, 40)});                         // top left
+  expect_matches_reference(ncc(), c);
+}
+
 TEST_P(BackendTest, FindsTheCutPositionExactly) {
   cv::Mat img = random_image(400, 300, 5);
   NccTexture t;

@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "kernels/ncc_peak.h"
 #include "kernels/vk/device.h"
 #include "kernels/vk/ncc_vk.h"
+#include "kernels/vk/peak_record.h"
 #include "kernels/vk/vk_kernels.h"
 
 namespace gazeflow::vk {
@@ -239,6 +241,65 @@ TEST_F(VulkanBackend, AtlasIsUploadedOnlyWhenItChanged) {
   EXPECT_EQ(r[0].peak, cv::Point(50, 50));
 }
 
+void expect_same_peak(const NccPeak& a, const NccPeak& b, int n_sizes, const std::string& what) {
+  EXPECT_EQ(a.peak, b.peak) << what;
+  EXPECT_EQ(a.subpixel, b.subpixel) << what;
+  EXPECT_EQ(a.score, b.score) << what;
+  for (int k = 0; k < n_sizes; ++k) {
+    EXPECT_EQ(a.size_scores[k], b.size_scores[k]) << what << " size " << k;
+    EXPECT_EQ(a.size_peaks[k], b.size_peaks[k]) << what << " size " << k;
+  }
+}
+
+// The peaks found on the device (shaders/ncc_peaks.comp, fitted on the host) are exactly the
+// host's analysis of the maps the device returns: every prefix, every size, ties, windows one
+// candidate wide or tall, flat image regions, 1 to 4 sizes.
+TEST_F(VulkanBackend, DevicePeaksAreTheHostAnalysisOfTheSameMaps) {
+  cv::Mat textured = random_image(260, 200, 5);
+  cv::Mat flat = textured.clone();
+  flat(cv::Rect(100, 60, 120, 100)).setTo(90);  // zero variance: every score 0, all ties
+  const std::vector<cv::Mat> images = {textured, flat};
+  const std::vector<std::vector<int>> size_sets = {{21}, {11, 31}, {21, 41, 61}, {9, 15, 21, 27}};
+  std::vector<NccJob> jobs;
+  cv::RNG rng(11);
+  for (int i = 0; i < 24; ++i) {
+    const std::vector<int>& sizes = size_sets[i % size_sets.size()];
+    const int S = sizes.back(), x = rng.uniform(40, 220), y = rng.uniform(40, 160);
+    int id;
+    ASSERT_TRUE(ncc_->add_texture({textured(cv::Rect(x - S / 2, y - S / 2, S, S)).clone(), sizes}, &id).ok());
+    const int w = i % 6 == 0 ? 1 : rng.uniform(2, 40), h = i % 6 == 1 ? 1 : rng.uniform(2, 30);
+    jobs.push_back({i % 2, id, cv::Rect(x - w / 2 + rng.uniform(-3, 4), y - h / 2, w, h)});
+  }
+  jobs.push_back({1, jobs[2].texture, cv::Rect(130, 90, 40, 30)});  // inside the flat region
+  std::vector<NccResult> results(jobs.size());
+  NccRunOptions o;
+  o.want_maps = o.want_size_maps = true;
+  NccMaps maps;
+  ASSERT_TRUE(ncc_->run(images, jobs, results, o, &maps).ok());
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const NccResult& d = results[i];
+    ASSERT_TRUE(d.valid) << i;
+    std::vector<const float*> per_size;
+    for (const cv::Mat& m : maps.per_size[i]) per_size.push_back(m.ptr<float>());
+    NccResult h;
+    analyse_ncc_peak(maps.combined[i].ptr<float>(), per_size, d.window, &h);
+    const std::string what = "job " + std::to_string(i);
+    ASSERT_EQ(d.n_sizes, h.n_sizes) << what;
+    EXPECT_EQ(d.peak_ratio, h.peak_ratio) << what;
+    expect_same_peak({d.peak, d.subpixel, d.score, d.size_scores, {}},
+                     {h.peak, h.subpixel, h.score, h.size_scores, {}}, d.n_sizes, what);
+    for (int j = 0; j < d.n_sizes; ++j)
+      expect_same_peak(d.prefix_peaks[j], h.prefix_peaks[j], d.n_sizes,
+                       what + " prefix " + std::to_string(j));
+  }
+  EXPECT_EQ(results.back().score, 0.0f);  // the flat job: all ties, the first candidate
+  EXPECT_EQ(results.back().peak, cv::Point(130, 90));
+
+  // Without maps only the peak records are read back: 560 bytes a job.
+  ASSERT_TRUE(ncc_->run(images, jobs, results).ok());
+  EXPECT_EQ(ncc_->bytes_downloaded(), jobs.size() * sizeof(PeakRecord));
+}
+
 TEST_F(VulkanBackend, EmptyBatchesDispatchNothing) {
   std::vector<NccResult> r;
   EXPECT_TRUE(ncc_->run({}, {}, r).ok());
@@ -253,13 +314,14 @@ TEST_F(VulkanBackend, EmptyBatchesDispatchNothing) {
   EXPECT_EQ(ncc_->atlas_uploads(), 0);
 }
 
-TEST_F(VulkanBackend, TextureBeyondTheSharedMemoryTileIsRejected) {
+// The shader keeps every sum in 32-bit integers, exact up to 255 px patches.
+TEST_F(VulkanBackend, TextureBeyondTheExactSumLimitIsRejected) {
   const int side = ncc_->max_patch() + 2;
   int id;
   Status s = ncc_->add_texture({cv::Mat(side, side, CV_8UC1, cv::Scalar(3)), {side}}, &id);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message().find("exceeds"), std::string::npos) << s.message();
-  EXPECT_GE(ncc_->max_patch(), 91) << "stereo patches (91 px) must fit";
+  EXPECT_EQ(ncc_->max_patch(), 255);
 }
 
 TEST_F(VulkanBackend, TextureLargerThanImageNamesJobAndTexture) {
