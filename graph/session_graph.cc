@@ -23,6 +23,8 @@ struct FrameWork final : KernelRequest {
   size_t seq = 0;     // position in the session: what both sequencers order by
   bool end = false;   // end-of-session marker, the last seq of its session
   bool skip = false;  // the session stopped at an earlier frame: passes through untouched
+  int claim = -1;     // >= 0: claimed from a source that splits decoding, decoded by `decode`
+  Status decoded;     // that decoding's outcome, acted on in frame order by prepare
   StereoFrame frame;
   cv::Mat image_store[2];  // {right, left}: what TrackRequest jobs index
   TrackRequest request;
@@ -93,6 +95,7 @@ struct Session {
         batcher(batcher),
         source(impl.g, [this](tbb::flow_control& fc) { return read(fc); }),
         limiter(impl.g, static_cast<size_t>(in_flight)),
+        decode(impl.g, flow::unlimited, [this](const WorkPtr& w) { return run_decode(w); }),
         order_in(impl.g, [](const WorkPtr& w) { return w->seq; }),
         token(impl.g, 1),
         prepare(impl.g, flow::serial,
@@ -103,7 +106,8 @@ struct Session {
         sink(impl.g, flow::serial, [this](const WorkPtr& w) { return write(w); }) {
     // Frames in flight: source → limiter … sink → limiter.decrementer().
     flow::make_edge(source, limiter);
-    flow::make_edge(limiter, order_in);
+    flow::make_edge(limiter, decode);
+    flow::make_edge(decode, order_in);
     // Token of 1 around prepare…finish: prepare(n+1) waits for finish(n), whose pose the
     // tracker needs for its prediction; reading runs ahead meanwhile.
     flow::make_edge(order_in, token);
@@ -137,6 +141,7 @@ struct Session {
     }
     if (!started) {
       started = true;
+      splits = spec.source->splits_decoding();
       if (spec.on_start) spec.on_start();
     }
     auto w = std::make_shared<FrameWork>();
@@ -146,7 +151,7 @@ struct Session {
       Status st;
       bool got = false;
       try {
-        got = spec.source->next(&w->frame, &st);
+        got = splits ? spec.source->claim(&w->claim, &st) : spec.source->next(&w->frame, &st);
       } catch (...) {
         st = Status::Error("frame source: " + exception_text(std::current_exception()));
         got = false;
@@ -159,6 +164,18 @@ struct Session {
     return w;
   }
 
+  // Frames in flight decode at the same time, in any order; every claimed frame is decoded
+  // (never skipped on timing), and a failure counts only when prepare reaches that frame.
+  WorkPtr run_decode(const WorkPtr& w) {
+    if (w->end || w->claim < 0) return w;
+    try {
+      w->decoded = spec.source->decode(w->claim, &w->frame);
+    } catch (...) {
+      w->decoded = Status::Error("frame source: " + exception_text(std::current_exception()));
+    }
+    return w;
+  }
+
   void run_prepare(const WorkPtr& w, Stage::output_ports_type& out) {
     if (w->end) {
       std::get<0>(out).try_put(w);
@@ -168,6 +185,13 @@ struct Session {
     // the frames skipped after a failure are always the same ones.
     if (processing_failed) {
       w->skip = true;
+      std::get<0>(out).try_put(w);
+      return;
+    }
+    if (!w->decoded.ok()) {  // as a read error of next(): the session ends before this frame
+      processing_failed = true;
+      w->skip = true;
+      fail(w->seq, w->decoded);
       std::get<0>(out).try_put(w);
       return;
     }
@@ -260,7 +284,7 @@ struct Session {
 
   // Source state (source body only: input_node calls it serially).
   size_t next_seq = 0;
-  bool end_sent = false, started = false;
+  bool end_sent = false, started = false, splits = false;
   std::atomic<bool> stop_reading{false};     // any failure: read no further frames
   std::atomic<bool> processing_failed{false};  // prepare/kernel/finish failed at some frame
   bool sink_failed = false;                  // sink body only
@@ -271,6 +295,7 @@ struct Session {
 
   flow::input_node<WorkPtr> source;
   flow::limiter_node<WorkPtr> limiter;
+  flow::function_node<WorkPtr, WorkPtr> decode;
   flow::sequencer_node<WorkPtr> order_in;
   flow::limiter_node<WorkPtr> token;
   Stage prepare;

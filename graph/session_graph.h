@@ -1,5 +1,5 @@
 // The TBB flow graph that runs one or many sessions (docs/graph.md). Per session:
-//   source -> limiter(in_flight) -> sequencer -> token(1) -> prepare -> [kernel] -> finish
+//   source -> limiter(in_flight) -> decode -> sequencer -> token(1) -> prepare -> [kernel] -> finish
 //          -> sequencer -> sink (-> limiter), finish -> token
 // where [kernel] is one serial node shared by every session that concatenates the requests
 // pending at the same time into one NccKernel::run call (KernelBatcher).
@@ -24,8 +24,9 @@
 namespace gazeflow {
 
 struct SessionGraphOptions {
-  // Frames of one session between its source and its sink (decoded ahead of tracking while
-  // the tracker works on an earlier frame). At least 1.
+  // Frames of one session between its source and its sink: decoded ahead of tracking while
+  // the tracker works on an earlier frame, as many at once as are in flight when the source
+  // splits decoding (FrameSource::claim/decode: image folders). At least 1.
   int in_flight = 4;
   // Sessions running at the same time; the others start as these end (0 = all at once).
   int max_concurrent_sessions = 0;

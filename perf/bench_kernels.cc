@@ -1,7 +1,7 @@
 // Google Benchmark of the multisize NCC kernel on the tracking and stereo workloads:
 // CPU backend (1 thread and all threads), Vulkan backend, and the OpenCV reference (three
-// cv::matchTemplate calls per job, 1 thread). Prints the ratios and writes them to
-// perf/results/kernels.json (or the path in GAZEFLOW_BENCH_JSON).
+// cv::matchTemplate calls per job, 1 thread). Prints the ratios, and writes them as JSON to
+// the path in GAZEFLOW_BENCH_JSON only (e.g. perf/results/kernels.json).
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -136,9 +136,10 @@ int main(int argc, char** argv) {
     first = false;
   }
   json += "\n}\n";
+  // Results are written only where told (perf/results/kernels.json is kept that way).
   const char* out = std::getenv("GAZEFLOW_BENCH_JSON");
-  const std::string path = out ? out : std::string(GAZEFLOW_SOURCE_DIR) + "/perf/results/kernels.json";
-  std::ofstream(path) << json;
-  std::printf("wrote %s\n", path.c_str());
+  if (!out || !*out || g_ms.empty()) return 0;  // nothing asked, or a list-only run
+  std::ofstream(out) << json;
+  std::printf("wrote %s\n", out);
   return 0;
 }

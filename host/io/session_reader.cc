@@ -184,15 +184,29 @@ Status SessionReader::read_image(const std::string& path, cv::Mat* grey) const {
   return Status::Ok();
 }
 
+bool SessionReader::claim(int* position) {
+  if (video_ || next_ >= frames_) return false;
+  *position = next_++;
+  return true;
+}
+
+Status SessionReader::read_frame(int position, StereoFrame* f) const {
+  if (video_ || position < 0 || position >= frames_)
+    return Status::Error(dir_ + ": no folder frame at position " + std::to_string(position));
+  f->index = numbers_[position];
+  f->time_s = f->index / rig_.fps;
+  if (Status s = read_image(right_files_[position], &f->right); !s.ok()) return s;
+  return read_image(left_files_[position], &f->left);
+}
+
 bool SessionReader::next(StereoFrame* f, Status* status) {
   *status = Status::Ok();
   if (frames_ >= 0 && next_ >= frames_) return false;
-  f->index = video_ ? next_ : numbers_[next_];
-  f->time_s = f->index / rig_.fps;
   if (!video_) {
-    if (!(*status = read_image(right_files_[next_], &f->right)).ok()) return false;
-    if (!(*status = read_image(left_files_[next_], &f->left)).ok()) return false;
+    if (!(*status = read_frame(next_, f)).ok()) return false;
   } else {
+    f->index = next_;
+    f->time_s = f->index / rig_.fps;
     cv::Mat r, l;
     if (!right_cap_.read(r) || !left_cap_.read(l)) return false;
     to_grey(r, &f->right);

@@ -33,6 +33,11 @@ class SessionReader {
   // Reads the next frame; false at the end. A read error sets `status` and returns false.
   bool next(StereoFrame* frame, Status* status);
 
+  // Folder sessions only: the next frame's position (false at the end), and reading the
+  // frame at a position, safe from several threads at once (each call reads its own files).
+  bool claim(int* position);
+  Status read_frame(int position, StereoFrame* frame) const;
+
  private:
   Status read_image(const std::string& path, cv::Mat* grey) const;
 

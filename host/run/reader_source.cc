@@ -17,6 +17,19 @@ bool ReaderSource::next(StereoFrame* frame, Status* status) {
   return true;
 }
 
+bool ReaderSource::claim(int* claim, Status* status) {
+  *status = Status::Ok();
+  if (max_frames_ >= 0 && produced_ >= max_frames_) return false;
+  if (interrupt_signal()) return false;
+  if (!reader_.claim(claim)) return false;
+  ++produced_;
+  return true;
+}
+
+Status ReaderSource::decode(int claim, StereoFrame* frame) {
+  return reader_.read_frame(claim, frame);
+}
+
 int ReaderSource::frame_count() const {
   const int n = reader_.frame_count();
   if (max_frames_ < 0) return n;

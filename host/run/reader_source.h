@@ -12,6 +12,10 @@ class ReaderSource final : public FrameSource {
 
   bool next(StereoFrame* frame, Status* status) override;
   int frame_count() const override;
+  // Folder sessions decode several frames at once (the PNG decoder is the CPU path's limit).
+  bool splits_decoding() const override { return !reader_.is_video(); }
+  bool claim(int* claim, Status* status) override;
+  Status decode(int claim, StereoFrame* frame) override;
 
  private:
   SessionReader& reader_;

@@ -35,16 +35,20 @@ inline StereoFrame make_frame(uint32_t session_seed, int index, int w = 160, int
   return f;
 }
 
-// `count` synthetic frames; a read error at `fail_at` (< 0: never).
+// `count` synthetic frames; a read error at `fail_at` (< 0: never). With `split`, frames
+// are claimed and decoded apart (FrameSource::claim/decode), each decode taking a different
+// 0-3 ms so that they finish out of order. With `wait_for_company`, frame 1's decode waits (up
+// to 2 s) until another decode runs beside it, so that `max_decoding` shows whether the
+// graph decodes in parallel (one such session at a time: each blocks a thread meanwhile).
 class MemorySource final : public FrameSource {
  public:
-  MemorySource(uint32_t seed, int count, int fail_at = -1)
-      : seed_(seed), count_(count), fail_at_(fail_at) {}
+  MemorySource(uint32_t seed, int count, int fail_at = -1, bool split = false,
+               bool wait_for_company = false)
+      : seed_(seed), count_(count), fail_at_(fail_at), split_(split), wait_(wait_for_company) {}
   bool next(StereoFrame* frame, Status* status) override {
     *status = Status::Ok();
     if (next_ == fail_at_) {
-      *status = Status::Error("session" + std::to_string(seed_) + "/right/" +
-                              std::to_string(next_) + ".png: unreadable image");
+      *status = read_error(next_);
       return false;
     }
     if (next_ >= count_) return false;
@@ -53,11 +57,41 @@ class MemorySource final : public FrameSource {
     return true;
   }
   int frame_count() const override { return count_; }
+  bool splits_decoding() const override { return split_; }
+  bool claim(int* claim, Status* status) override {
+    *status = Status::Ok();
+    if (next_ >= count_) return false;
+    *claim = next_++;
+    ++reads;
+    return true;
+  }
+  Status decode(int claim, StereoFrame* frame) override {
+    const int now = ++decoding_;
+    for (int m = max_decoding.load(); now > m && !max_decoding.compare_exchange_weak(m, now);) {
+    }
+    if (claim == 1 && wait_) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+      while (max_decoding < 2 && std::chrono::steady_clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(((claim * 7919) % 4) * 1000));
+    --decoding_;
+    if (claim == fail_at_) return read_error(claim);
+    *frame = make_frame(seed_, claim);
+    return Status::Ok();
+  }
   std::atomic<int> reads{0};
+  std::atomic<int> max_decoding{0};
 
  private:
+  Status read_error(int frame) const {
+    return Status::Error("session" + std::to_string(seed_) + "/right/" + std::to_string(frame) +
+                         ".png: unreadable image");
+  }
   uint32_t seed_;
   int count_, fail_at_, next_ = 0;
+  bool split_, wait_;
+  std::atomic<int> decoding_{0};
 };
 
 // A stateful tracker double: the first frame cuts a texture from the right image; each frame

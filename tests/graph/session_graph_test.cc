@@ -50,10 +50,12 @@ struct GraphRun {
   BatchStats stats;
   int kernel_runs = 0, overlapping_runs = 0;
   int max_active = 0;
+  int max_decoding = 0;  // most decodes of one session at once (split sources)
 };
 
 GraphRun run_graph(const std::vector<SessionSetup>& setups, SessionGraphOptions options,
-                   int kernel_sleep_us = 0) {
+                   int kernel_sleep_us = 0, bool split_decoding = false,
+                   bool wait_for_company = false) {
   auto cpu = make_ncc_kernel_cpu();
   CountingKernel kernel(*cpu, kernel_sleep_us);
   std::vector<std::unique_ptr<MemorySource>> sources;
@@ -65,7 +67,8 @@ GraphRun run_graph(const std::vector<SessionSetup>& setups, SessionGraphOptions 
     SessionGraph graph(kernel, options);
     for (size_t i = 0; i < setups.size(); ++i) {
       sources.push_back(std::make_unique<MemorySource>(setups[i].seed, setups[i].frames,
-                                                       setups[i].fail_at));
+                                                       setups[i].fail_at, split_decoding,
+                                                       wait_for_company));
       processors.push_back(std::make_unique<FakeProcessor>(setups[i].processor));
       SessionRun* run = &out.sessions[i];
       SessionSpec spec;
@@ -94,6 +97,7 @@ GraphRun run_graph(const std::vector<SessionSetup>& setups, SessionGraphOptions 
   }
   for (size_t i = 0; i < setups.size(); ++i) {
     out.sessions[i].violations = processors[i]->violations;
+    out.max_decoding = std::max(out.max_decoding, sources[i]->max_decoding.load());
     processors[i]->release(*cpu);
   }
   out.kernel_runs = kernel.runs;
@@ -216,6 +220,39 @@ TEST(SessionGraph, ReadErrorStopsOnlyThatSession) {
   // The survivors are unaffected by the failure.
   const GraphRun alone = run_graph({setup(31, 20)}, {});
   expect_same(g.sessions[0].results, alone.sessions[0].results, "session 0");
+}
+
+// Sources that split decoding (image folders) decode the frames in flight at once, finishing
+// in any order; the results are those of reading them one by one.
+TEST(SessionGraph, SplitDecodingRunsAheadInParallelWithTheSameResults) {
+  SessionGraphOptions o;
+  o.in_flight = 6;
+  const GraphRun serial = run_graph({setup(41, 30), setup(42, 30)}, o);
+  const GraphRun split = run_graph({setup(41, 30), setup(42, 30)}, o, 0, true);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(split.sessions[i].end.ok()) << split.sessions[i].end.message();
+    EXPECT_EQ(split.sessions[i].violations, 0);
+    expect_same(split.sessions[i].results, serial.sessions[i].results, "session " + std::to_string(i));
+  }
+  EXPECT_EQ(serial.max_decoding, 0);
+  // Frame 1's decode waits for a second one to start beside it.
+  const GraphRun waiting = run_graph({setup(41, 30)}, o, 0, true, true);
+  expect_same(waiting.sessions[0].results, serial.sessions[0].results, "waiting session");
+  if (std::thread::hardware_concurrency() >= 2) EXPECT_GE(waiting.max_decoding, 2);
+}
+
+// A decoding error ends the session exactly as a read error does, whatever the order in which
+// the frames in flight finished decoding: every frame before it, none after, its message.
+TEST(SessionGraph, SplitDecodingErrorEndsTheSessionAtThatFrame) {
+  SessionGraphOptions o;
+  o.in_flight = 6;
+  const GraphRun g = run_graph({setup(43, 20, 7), setup(44, 20)}, o, 0, true);
+  const SessionRun& bad = g.sessions[0];
+  EXPECT_EQ(bad.end.message(), "session43/right/7.png: unreadable image");
+  EXPECT_EQ(bad.end_calls, 1);
+  expect_frames_in_order(bad, 7);
+  EXPECT_TRUE(g.sessions[1].end.ok()) << g.sessions[1].end.message();
+  expect_frames_in_order(g.sessions[1], 20);
 }
 
 TEST(SessionGraph, ProcessorExceptionStopsOnlyThatSession) {
