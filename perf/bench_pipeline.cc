@@ -2,8 +2,9 @@
 // temp dir at start): decoding alone (SessionReader), one session through the session graph
 // with the CPU and the Vulkan kernels (decoding included), 4 sessions in one graph vs 1
 // (aggregate throughput), one session without bundle adjustment (what BA costs on the frame
-// path), tracking alone on frames decoded beforehand, and peak RSS per session. Prints the
-// summary JSON; writes it only where told.
+// path), tracking alone on frames decoded beforehand, peak RSS per session, and decoding the
+// same frames from FFV1, MJPEG and H.264 videos (OpenCV's FFmpeg backend) against the PNG
+// folders. Prints the summary JSON; writes it only where told.
 //
 // Environment: GAZEFLOW_BENCH_FRAMES (default 60), GAZEFLOW_BENCH_SESSION (an existing
 // session dir instead of rendering), GAZEFLOW_BENCH_JSON (write the summary there, e.g.
@@ -14,6 +15,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +23,9 @@
 #include <map>
 #include <string>
 #include <thread>
+#include <tuple>
+
+#include <opencv2/videoio.hpp>
 
 #include "graph/session_graph.h"
 #include "graph/tracker_processor.h"
@@ -48,6 +53,8 @@ struct Measure {
   int ba_runs = 0;         // over all sessions
   double ba_solve_ms = 0;  // total solver time of those runs
   int extensions = 0;
+  double bytes_per_frame = 0;  // decode benchmarks: input bytes per stereo frame
+  double psnr_db = 0;          // video decode benchmarks: against the PNG frames (inf: lossless)
 };
 std::map<std::string, Measure> g_results;
 fs::path g_tmp;
@@ -100,6 +107,100 @@ const std::string& session_dir() {
   return g_session;
 }
 
+// Input bytes of a session directory's frames (both cameras), per stereo frame.
+double frame_bytes(const fs::path& dir, int frames) {
+  uintmax_t total = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().filename() != "rig.yml" && e.path().extension() != ".csv")
+      total += e.file_size();
+  return frames > 0 ? static_cast<double>(total) / frames : 0;
+}
+
+// The PNG session's frames as two grey videos (right.<ext>, left.<ext>) beside its rig.yml;
+// empty with `error` set when OpenCV's FFmpeg cannot write that codec.
+std::string video_session(const std::string& codec, const char* fourcc, const char* ext,
+                          std::string* error) {
+  const std::string& png = session_dir();
+  const fs::path dir = g_tmp / ("video_" + codec);
+  if (fs::exists(dir / "rig.yml")) return dir.string();
+  fs::create_directories(dir);
+  SessionReader r;
+  if (Status s = r.open(png); !s.ok()) {
+    *error = s.message();
+    return "";
+  }
+  const cv::Size size(r.rig().image_width, r.rig().image_height);
+  const int cc = cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]);
+  cv::VideoWriter right((dir / ("right" + std::string(ext))).string(), cv::CAP_FFMPEG, cc,
+                        r.rig().fps, size, false);
+  cv::VideoWriter left((dir / ("left" + std::string(ext))).string(), cv::CAP_FFMPEG, cc,
+                       r.rig().fps, size, false);
+  if (!right.isOpened() || !left.isOpened()) {
+    *error = "OpenCV's FFmpeg backend cannot write " + codec + " (" + fourcc + ")";
+    return "";
+  }
+  StereoFrame f;
+  Status s;
+  while (r.next(&f, &s)) {
+    right.write(f.right);
+    left.write(f.left);
+  }
+  right.release();
+  left.release();
+  fs::copy_file(fs::path(png) / "rig.yml", dir / "rig.yml");
+  return dir.string();
+}
+
+void bench_decode_video(benchmark::State& state, const std::string& codec, const char* fourcc,
+                        const char* ext) {
+  std::string error;
+  const std::string dir = video_session(codec, fourcc, ext, &error);
+  if (dir.empty()) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  Measure m;
+  for (auto _ : state) {
+    SessionReader r;
+    if (Status s = r.open(dir); !s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+    const auto t0 = Clock::now();
+    StereoFrame f;
+    Status s;
+    int n = 0;
+    while (r.next(&f, &s)) ++n;
+    m.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    m.frames = n;
+    if (!s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+  }
+  m.ok = m.frames > 0;
+  m.sessions = 1;
+  m.fps = m.frames / m.wall_s;
+  m.bytes_per_frame = frame_bytes(dir, m.frames);
+  // What the codec did to the pixels (not timed): PSNR over both cameras of every frame.
+  SessionReader png, video;
+  if (png.open(session_dir()).ok() && video.open(dir).ok()) {
+    StereoFrame a, b;
+    Status sa, sb;
+    double se = 0, px = 0;
+    while (png.next(&a, &sa) && video.next(&b, &sb)) {
+      se += std::pow(cv::norm(a.right, b.right, cv::NORM_L2), 2) +
+            std::pow(cv::norm(a.left, b.left, cv::NORM_L2), 2);
+      px += 2.0 * a.right.total();
+    }
+    m.psnr_db = se > 0 ? 10 * std::log10(255.0 * 255.0 / (se / px)) : INFINITY;
+    state.counters["psnr_db"] = m.psnr_db;
+  }
+  state.counters["stereo_fps"] = m.fps;
+  state.counters["kb_per_frame"] = m.bytes_per_frame / 1024;
+  g_results["decode_" + codec] = m;
+}
+
 void bench_decode(benchmark::State& state) {
   const std::string& dir = session_dir();
   Measure m;
@@ -121,6 +222,8 @@ void bench_decode(benchmark::State& state) {
   m.sessions = 1;
   m.fps = m.frames / m.wall_s;
   state.counters["stereo_fps"] = m.fps;
+  m.bytes_per_frame = frame_bytes(dir, m.frames);
+  state.counters["kb_per_frame"] = m.bytes_per_frame / 1024;
   g_results["decode"] = m;
 }
 
@@ -278,7 +381,12 @@ void write_measure(json::JsonWriter& w, const char* key, const std::string& name
   w.key("wall_s").value(m.wall_s);
   w.key("stereo_fps_aggregate").value(m.fps);
   w.key("stereo_fps_per_session").value(m.fps / m.sessions);
-  if (name != "decode" && name != "tracking_only") {
+  if (m.bytes_per_frame > 0) w.key("input_kb_per_stereo_frame").value(m.bytes_per_frame / 1024);
+  if (m.psnr_db > 0) {
+    if (std::isinf(m.psnr_db)) w.key("psnr_db").value("lossless");
+    else w.key("psnr_db").value(m.psnr_db);
+  }
+  if (name.rfind("decode", 0) != 0 && name != "tracking_only") {
     w.key("peak_rss_mb_per_session").value(m.rss_mb_per_session);
     w.key("kernel_requests").value(m.batch.requests);
     w.key("kernel_dispatches").value(m.batch.dispatches);
@@ -305,6 +413,13 @@ int main(int argc, char** argv) {
   fs::create_directories(g_tmp);
   benchmark::RegisterBenchmark("pipeline/decode_only", bench_decode)
       ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  for (const auto& [codec, fourcc, ext] :
+       {std::tuple<std::string, const char*, const char*>{"ffv1", "FFV1", ".mkv"},
+        {"mjpeg", "MJPG", ".avi"},
+        {"h264", "avc1", ".mp4"}})
+    benchmark::RegisterBenchmark(("pipeline/decode_only/" + codec).c_str(), bench_decode_video,
+                                 codec, fourcc, ext)
+        ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   benchmark::RegisterBenchmark("pipeline/cpu/tracking_only_predecoded", bench_tracking_only, true)
       ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   benchmark::RegisterBenchmark("pipeline/cpu/tracking_only_predecoded/gaze:off",
@@ -333,6 +448,9 @@ int main(int argc, char** argv) {
   w.key("frames").value(g_frames).end_object();
   w.key("hardware_threads").value(static_cast<int>(std::thread::hardware_concurrency()));
   write_measure(w, "decode_only", "decode");
+  write_measure(w, "decode_only_ffv1", "decode_ffv1");
+  write_measure(w, "decode_only_mjpeg", "decode_mjpeg");
+  write_measure(w, "decode_only_h264", "decode_h264");
   write_measure(w, "cpu_tracking_only_predecoded", "tracking_only");
   write_measure(w, "cpu_tracking_only_predecoded_no_gaze", "tracking_only_no_gaze");
   write_measure(w, "cpu_1_session", "cpu_1");
