@@ -116,6 +116,36 @@ double frame_bytes(const fs::path& dir, int frames) {
   return frames > 0 ? static_cast<double>(total) / frames : 0;
 }
 
+// Reads every frame of `dir` with SessionReader, timed, into `m` (fps, input bytes per frame);
+// false after SkipWithError.
+bool measure_decode(benchmark::State& state, const std::string& dir, Measure* m) {
+  for (auto _ : state) {
+    SessionReader r;
+    if (Status s = r.open(dir); !s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return false;
+    }
+    const auto t0 = Clock::now();
+    StereoFrame f;
+    Status s;
+    int n = 0;
+    while (r.next(&f, &s)) ++n;
+    m->wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    m->frames = n;
+    if (!s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return false;
+    }
+  }
+  m->ok = m->frames > 0;
+  m->sessions = 1;
+  m->fps = m->frames / m->wall_s;
+  m->bytes_per_frame = frame_bytes(dir, m->frames);
+  state.counters["stereo_fps"] = m->fps;
+  state.counters["kb_per_frame"] = m->bytes_per_frame / 1024;
+  return m->ok;
+}
+
 // The PNG session's frames as two grey videos (right.<ext>, left.<ext>) beside its rig.yml;
 // empty with `error` set when OpenCV's FFmpeg cannot write that codec.
 std::string video_session(const std::string& codec, const char* fourcc, const char* ext,
@@ -160,28 +190,7 @@ void bench_decode_video(benchmark::State& state, const std::string& codec, const
     return;
   }
   Measure m;
-  for (auto _ : state) {
-    SessionReader r;
-    if (Status s = r.open(dir); !s.ok()) {
-      state.SkipWithError(s.message().c_str());
-      return;
-    }
-    const auto t0 = Clock::now();
-    StereoFrame f;
-    Status s;
-    int n = 0;
-    while (r.next(&f, &s)) ++n;
-    m.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    m.frames = n;
-    if (!s.ok()) {
-      state.SkipWithError(s.message().c_str());
-      return;
-    }
-  }
-  m.ok = m.frames > 0;
-  m.sessions = 1;
-  m.fps = m.frames / m.wall_s;
-  m.bytes_per_frame = frame_bytes(dir, m.frames);
+  if (!measure_decode(state, dir, &m)) return;
   // What the codec did to the pixels (not timed): PSNR over both cameras of every frame.
   SessionReader png, video;
   if (png.open(session_dir()).ok() && video.open(dir).ok()) {
@@ -196,35 +205,13 @@ void bench_decode_video(benchmark::State& state, const std::string& codec, const
     m.psnr_db = se > 0 ? 10 * std::log10(255.0 * 255.0 / (se / px)) : INFINITY;
     state.counters["psnr_db"] = m.psnr_db;
   }
-  state.counters["stereo_fps"] = m.fps;
-  state.counters["kb_per_frame"] = m.bytes_per_frame / 1024;
   g_results["decode_" + codec] = m;
 }
 
 void bench_decode(benchmark::State& state) {
   const std::string& dir = session_dir();
   Measure m;
-  for (auto _ : state) {
-    SessionReader r;
-    if (Status s = r.open(dir); !s.ok()) {
-      state.SkipWithError(s.message().c_str());
-      return;
-    }
-    const auto t0 = Clock::now();
-    StereoFrame f;
-    Status s;
-    int n = 0;
-    while (r.next(&f, &s)) ++n;
-    m.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    m.frames = n;
-  }
-  m.ok = true;
-  m.sessions = 1;
-  m.fps = m.frames / m.wall_s;
-  state.counters["stereo_fps"] = m.fps;
-  m.bytes_per_frame = frame_bytes(dir, m.frames);
-  state.counters["kb_per_frame"] = m.bytes_per_frame / 1024;
-  g_results["decode"] = m;
+  if (measure_decode(state, dir, &m)) g_results["decode"] = m;
 }
 
 // Frames decoded beforehand: what the graph and the tracker cost without decoding.
