@@ -286,10 +286,9 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
     if (!records_.unified()) records_.record_download(cmd, record_bytes);
     if (want_maps && !maps_.unified()) maps_.record_download(cmd, out_floats * 4);
   }
-  sequence_->barrier(staged ? VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT
-                            : VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                     staged ? VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT
-                            : VK_ACCESS_SHADER_WRITE_BIT,
+  // What the host reads was written by the peak shader (unified memory) or by the copies.
+  sequence_->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                      VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
   s = sequence_->submit_and_wait();
   if (!s.ok()) return s;
