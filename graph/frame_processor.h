@@ -15,7 +15,8 @@ namespace gazeflow {
 
 // The graph calls prepare(n), then (after the kernel ran request->jobs on the images
 // {frame.right, frame.left}) finish(n), then prepare(n + 1): never concurrently, always in
-// frame order. `kernel` is shared with other sessions (thread-safe, see LockedKernel). A
+// frame order. `kernel` is either shared with other sessions (thread-safe, see LockedKernel)
+// or the session's own (SessionSpec::kernel), the same one on every call. A
 // Status error (kernel, atlas) stops the session with that error, as does an exception.
 class FrameProcessor {
  public:

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include <tbb/flow_graph.h>
+#include <tbb/task_arena.h>
 
 namespace gazeflow {
 namespace flow = tbb::flow;
@@ -91,7 +92,7 @@ struct Session {
           int in_flight)
       : impl(impl),
         spec(std::move(spec)),
-        kernel(kernel),
+        kernel(this->spec.kernel ? *this->spec.kernel : kernel),
         batcher(batcher),
         source(impl.g, [this](tbb::flow_control& fc) { return read(fc); }),
         limiter(impl.g, static_cast<size_t>(in_flight)),
@@ -216,8 +217,25 @@ struct Session {
     w->jobs = w->request.jobs;
     w->kernel_results.assign(w->request.jobs.size(), NccResult{});
     w->results = w->kernel_results;
+    if (spec.kernel) {
+      run_own_kernel(*w);
+      std::get<0>(out).try_put(w);
+      return;
+    }
     batcher.submit(w);
     std::get<1>(out).try_put(flow::continue_msg());
+  }
+
+  // Isolated so that a thread waiting in the kernel's parallel_for takes none of another
+  // session's graph tasks, which would hold this frame until that task ends (latency).
+  void run_own_kernel(FrameWork& w) {
+    try {
+      w.status = tbb::this_task_arena::isolate([&] {
+        return spec.kernel->run(w.images, w.jobs, w.results);
+      });
+    } catch (...) {
+      w.status = Status::Error(exception_text(std::current_exception()));
+    }
   }
 
   void run_finish(const WorkPtr& w, Stage::output_ports_type& out) {

@@ -2,7 +2,8 @@
 //   source -> limiter(in_flight) -> decode -> sequencer -> token(1) -> prepare -> [kernel] -> finish
 //          -> sequencer -> sink (-> limiter), finish -> token
 // where [kernel] is one serial node shared by every session that concatenates the requests
-// pending at the same time into one NccKernel::run call (KernelBatcher).
+// pending at the same time into one NccKernel::run call (KernelBatcher), or, for a session
+// with a kernel of its own (SessionSpec::kernel: the CPU path), a direct call from prepare.
 //
 //   SessionGraph graph(kernel, {});
 //   graph.add_session(spec);  // source, processor, on_result, on_end
@@ -45,6 +46,11 @@ struct SessionSpec {
   std::function<void(const Status&)> on_end;
   // Called just before the session's first frame is read (it may wait for a slot).
   std::function<void()> on_start;
+  // Not owned. When set, the session's textures and jobs go to this kernel, called from the
+  // session's own chain with no lock and no batching: for CPU kernels, where a batch gains
+  // nothing (the kernel is a parallel_for either way) and a TBB worker blocked on the shared
+  // kernel's lock is a core lost (docs/graph.md). Null: the graph's shared, batched kernel.
+  NccKernel* kernel = nullptr;
 };
 
 class SessionGraph {

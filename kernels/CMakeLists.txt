@@ -6,5 +6,7 @@ add_library(gazeflow_kernels STATIC ${kernel_sources} ${vk_sources})
 target_link_libraries(gazeflow_kernels
   PUBLIC gazeflow_base opencv_core opencv_imgproc
   PRIVATE gazeflow_shaders Vulkan::Vulkan TBB::tbb)
+# The probe cache is keyed on the version: a new build measures again.
+target_compile_definitions(gazeflow_kernels PRIVATE GAZEFLOW_VERSION="${PROJECT_VERSION}")
 # The CPU kernels are the hot path on every machine without a GPU.
 target_compile_options(gazeflow_kernels PRIVATE -O3)

@@ -22,8 +22,9 @@ std::map<std::string, int> g_peak_mismatch; // vs reference
 std::map<std::string, std::vector<cv::Point>> g_peaks;
 
 const selfcheck::Workload& workload(const std::string& name) {
-  static selfcheck::Workload tracking = selfcheck::tracking_workload(GAZEFLOW_OPENCV_SAMPLES);
-  static selfcheck::Workload stereo = selfcheck::stereo_workload(GAZEFLOW_OPENCV_SAMPLES);
+  static const std::string samples = selfcheck::samples_dir(GAZEFLOW_OPENCV_SAMPLES);
+  static selfcheck::Workload tracking = selfcheck::tracking_workload(samples);
+  static selfcheck::Workload stereo = selfcheck::stereo_workload(samples);
   return name == "tracking" ? tracking : stereo;
 }
 
@@ -129,9 +130,10 @@ int main(int argc, char** argv) {
                   "%s  \"%s\": {\"opencv_1thread_ms\": %.3f, \"cpu_1thread_ms\": %.3f, "
                   "\"cpu_all_threads_ms\": %.3f, \"vulkan_ms\": %.3f, \"speedup_cpu_1thread_vs_opencv\": %.3f, "
                   "\"speedup_cpu_all_vs_opencv\": %.3f, \"speedup_vulkan_vs_cpu_all\": %.3f, "
-                  "\"peak_mismatches_cpu_vs_opencv\": %d}",
+                  "\"peak_mismatches_cpu_vs_opencv\": %d, \"peak_mismatches_vulkan_vs_cpu\": %d}",
                   first ? "" : ",\n", wl.c_str(), ref, c1, cn, vk, ratio(ref, c1), ratio(ref, cn),
-                  ratio(cn, vk), mismatches(p + "cpu_1thread", p + "opencv_1thread"));
+                  ratio(cn, vk), mismatches(p + "cpu_1thread", p + "opencv_1thread"),
+                  mismatches(p + "vulkan", p + "cpu_1thread"));
     json += buf;
     first = false;
   }

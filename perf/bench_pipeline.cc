@@ -244,7 +244,7 @@ void bench_tracking_only(benchmark::State& state, bool gaze) {
   Status st;
   while (reader.next(&f, &st)) frames.push_back(f);
   KernelSet kernels;
-  if (Status s = make_kernel_set({Backend::kCpu, false}, &kernels); !s.ok()) {
+  if (Status s = make_kernel_set(KernelSetOptions::of(Backend::kCpu), &kernels); !s.ok()) {
     state.SkipWithError(s.message().c_str());
     return;
   }
@@ -296,7 +296,7 @@ void bench_pipeline(benchmark::State& state, Backend backend, int sessions, bool
   // with GAZEFLOW_BENCH_SOFTWARE_VULKAN=1: it is far slower than the CPU backend.
   const bool software_ok = env_int("GAZEFLOW_BENCH_SOFTWARE_VULKAN", 0) != 0;
   const Backend asked = backend == Backend::kVulkan && !software_ok ? Backend::kAuto : backend;
-  if (Status s = make_kernel_set({asked, false}, &kernels); !s.ok()) {
+  if (Status s = make_kernel_set(KernelSetOptions::of(asked), &kernels); !s.ok()) {
     state.SkipWithError(s.message().c_str());
     return;
   }

@@ -2,7 +2,8 @@
 // sessions of the same simulator frames, rendered once and held in memory, so that the
 // kernel path and the tracking stages are measured rather than the disk or the PNG decoder.
 // Each session has its own FaceTracker (`gazeflow run` defaults, gaze on) and all share one
-// graph and one kernel set, as `gazeflow batch -j N` does. Per backend and N: aggregate stereo
+// graph, as `gazeflow batch -j N` does; on the CPU each session either has kernels of its own
+// (`own`, what batch does) or all share the batched kernel node (`shared`, as on Vulkan). Per backend and N: aggregate stereo
 // frames/s, the share of the wall time inside NccKernel::run, dispatches per request, and
 // frame latency (the frame leaving its source -> its result reaching the sink), p50 / p99.
 // Prints progress on stderr and the JSON result on stdout; writes it to --out FILE only.
@@ -33,13 +34,15 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: bench_throughput [--sessions LIST] [--frames N] [--backends LIST] [--scenario S]\n"
-    "                        [--in-flight N] [--out FILE]\n"
+    "                        [--in-flight N] [--cpu-modes LIST] [--out FILE]\n"
     "  --sessions LIST  concurrent sessions per run, comma-separated (default 1,4,16,64)\n"
     "  --frames N       simulator frames per session, rendered once (default 60)\n"
     "  --backends LIST  cpu, vulkan (default cpu,vulkan; vulkan is skipped, with the reason,\n"
     "                   when no Vulkan device opens; lavapipe counts as one)\n"
     "  --scenario S     simulator scenario (default driving)\n"
     "  --in-flight N    frames in flight per session (default 4, as gazeflow run)\n"
+    "  --cpu-modes LIST on cpu: own (kernels per session, what gazeflow does), shared (one\n"
+    "                   batched kernel node for all, as on vulkan); default own,shared\n"
     "  --out FILE       also write the JSON there (atomically)\n"
     "Every session tracks the same frames, so each session's results equal a solo run's.\n";
 
@@ -49,6 +52,7 @@ struct Args {
   std::vector<std::string> backends{"cpu", "vulkan"};
   std::string scenario = "driving";
   int in_flight = 4;
+  std::vector<std::string> cpu_modes{"own", "shared"};
   std::string out;
 };
 
@@ -104,6 +108,9 @@ int parse(int argc, char** argv, Args* a) {
       a->scenario = v;
     } else if (k == "--in-flight") {
       ok = parse_int(v, 1, &a->in_flight);
+    } else if (k == "--cpu-modes") {
+      ok = parse_list(v, &a->cpu_modes);
+      for (const std::string& m : a->cpu_modes) ok = ok && (m == "own" || m == "shared");
     } else if (k == "--out") {
       a->out = v;
     } else {
@@ -118,7 +125,8 @@ int parse(int argc, char** argv, Args* a) {
   return 0;
 }
 
-// The kernel with the wall time spent in run() (calls are serial: the graph's kernel node).
+// The kernel with the wall time spent in run() (one caller at a time: the graph's kernel
+// node, or the one session that owns it).
 class TimedKernel final : public NccKernel {
  public:
   explicit TimedKernel(NccKernel& inner) : inner_(inner) {}
@@ -182,11 +190,15 @@ double percentile(std::vector<double> v, double p) {
 }
 
 RunResult run_sessions(const std::vector<StereoFrame>& frames, const StereoRig& rig,
-                       KernelSet& kernels, int n, int in_flight) {
+                       KernelSet& kernels, int n, int in_flight, bool own) {
   RunResult r;
   r.sessions = n;
   TimedKernel timed(*kernels.ncc);
   LockedProjectionKernel projections(*kernels.projections);
+  // own: each session's kernels, as gazeflow batch makes them on the CPU.
+  std::vector<std::unique_ptr<NccKernel>> own_ncc;
+  std::vector<std::unique_ptr<TimedKernel>> own_timed;
+  std::vector<std::unique_ptr<ProjectionKernel>> own_projections;
   RunOptions ro;  // gazeflow run's defaults: gaze on, bundle adjustment on
   const TrackerOptions options = tracker_options(ro);
   std::vector<std::unique_ptr<HeldSource>> sources;
@@ -200,8 +212,15 @@ RunResult run_sessions(const std::vector<StereoFrame>& frames, const StereoRig& 
     SessionGraph graph(timed, go);
     for (int i = 0; i < n; ++i) {
       sources.push_back(std::make_unique<HeldSource>(frames));
+      ProjectionKernel* gaze_kernel = &projections;
+      if (own) {
+        own_ncc.push_back(kernels.make_session_ncc());
+        own_timed.push_back(std::make_unique<TimedKernel>(*own_ncc.back()));
+        own_projections.push_back(kernels.make_session_projections());
+        gaze_kernel = own_projections.back().get();
+      }
       std::unique_ptr<TrackerProcessor> t;
-      if (Status s = TrackerProcessor::Create(rig, options, &projections, &t); !s.ok()) {
+      if (Status s = TrackerProcessor::Create(rig, options, gaze_kernel, &t); !s.ok()) {
         r.error = s.message();
         return r;
       }
@@ -210,6 +229,7 @@ RunResult run_sessions(const std::vector<StereoFrame>& frames, const StereoRig& 
       SessionSpec spec;
       spec.source = src;
       spec.processor = trackers.back().get();
+      if (own) spec.kernel = own_timed.back().get();
       auto position = std::make_shared<int>(0);
       spec.on_result = [&, src, position](const FrameResult& fr) {
         const double ms =
@@ -239,7 +259,7 @@ RunResult run_sessions(const std::vector<StereoFrame>& frames, const StereoRig& 
       r.error = "session " + std::to_string(i) + ": " + ends[i].message();
       return r;
     }
-    if (Status s = trackers[i]->tracker().release(*kernels.ncc); !s.ok()) {
+    if (Status s = trackers[i]->tracker().release(own ? *own_ncc[i] : *kernels.ncc); !s.ok()) {
       r.error = s.message();
       return r;
     }
@@ -247,6 +267,7 @@ RunResult run_sessions(const std::vector<StereoFrame>& frames, const StereoRig& 
   r.frames = rows;
   r.poses = poses;
   r.kernel_s = timed.run_s();
+  for (const auto& t : own_timed) r.kernel_s += t->run_s();  // concurrent: may exceed wall_s
   r.ok = true;
   return r;
 }
@@ -274,6 +295,39 @@ void write_run(const RunResult& r, json::JsonWriter* w) {
   w->key("latency_ms_p50").value(percentile(r.latency_ms, 0.50));
   w->key("latency_ms_p99").value(percentile(r.latency_ms, 0.99));
   w->end_object();
+}
+
+// One backend (and on the CPU, one kernel mode) over every --sessions count: one JSON object.
+void bench_backend(const Args& a, const std::string& name, const std::string& mode,
+                   const std::vector<StereoFrame>& frames, const StereoRig& rig,
+                   json::JsonWriter* w) {
+  const bool own = mode == "own";
+  w->begin_object().key("backend").value(name).key("kernels").value(mode);
+  KernelSetOptions ko;
+  ko.backend = name == "vulkan" ? Backend::kVulkan : Backend::kCpu;
+  KernelSet kernels;
+  if (Status s = make_kernel_set(ko, &kernels); !s.ok()) {
+    std::fprintf(stderr, "bench_throughput: %s skipped: %s\n", name.c_str(), s.message().c_str());
+    w->key("skipped").value(s.message()).end_object();
+    return;
+  }
+  w->key("device").value(kernels.device);
+  w->key("runs").begin_array();
+  for (int n : a.sessions) {
+    std::fprintf(stderr, "bench_throughput: %s (%s kernels), %d session(s) x %zu frames ...\n",
+                 name.c_str(), mode.c_str(), n, frames.size());
+    const RunResult r = run_sessions(frames, rig, kernels, n, a.in_flight, own);
+    if (r.ok)
+      std::fprintf(stderr, "  %.1f stereo frames/s aggregate, kernel %.0f %% of the wall time, "
+                   "%.2f dispatches per request, latency p50 %.0f ms p99 %.0f ms\n",
+                   r.frames / r.wall_s, 100 * r.kernel_s / r.wall_s,
+                   r.batch.requests ? double(r.batch.dispatches) / r.batch.requests : 0.0,
+                   percentile(r.latency_ms, 0.5), percentile(r.latency_ms, 0.99));
+    else
+      std::fprintf(stderr, "  failed: %s\n", r.error.c_str());
+    write_run(r, w);
+  }
+  w->end_array().end_object();
 }
 
 int main_impl(int argc, char** argv) {
@@ -306,32 +360,9 @@ int main_impl(int argc, char** argv) {
   w.key("in_flight").value(a.in_flight);
   w.key("backends").begin_array();
   for (const std::string& name : a.backends) {
-    w.begin_object().key("backend").value(name);
-    KernelSetOptions ko;
-    ko.backend = name == "vulkan" ? Backend::kVulkan : Backend::kCpu;
-    KernelSet kernels;
-    if (Status s = make_kernel_set(ko, &kernels); !s.ok()) {
-      std::fprintf(stderr, "bench_throughput: %s skipped: %s\n", name.c_str(), s.message().c_str());
-      w.key("skipped").value(s.message()).end_object();
-      continue;
-    }
-    w.key("device").value(kernels.device);
-    w.key("runs").begin_array();
-    for (int n : a.sessions) {
-      std::fprintf(stderr, "bench_throughput: %s, %d session(s) x %d frames ...\n", name.c_str(), n,
-                   n_frames);
-      const RunResult r = run_sessions(frames, sim->rig(), kernels, n, a.in_flight);
-      if (r.ok)
-        std::fprintf(stderr, "  %.1f stereo frames/s aggregate, kernel %.0f %% of the wall time, "
-                     "%.2f dispatches per request, latency p50 %.0f ms p99 %.0f ms\n",
-                     r.frames / r.wall_s, 100 * r.kernel_s / r.wall_s,
-                     r.batch.requests ? double(r.batch.dispatches) / r.batch.requests : 0.0,
-                     percentile(r.latency_ms, 0.5), percentile(r.latency_ms, 0.99));
-      else
-        std::fprintf(stderr, "  failed: %s\n", r.error.c_str());
-      write_run(r, &w);
-    }
-    w.end_array().end_object();
+    const std::vector<std::string> modes =
+        name == "cpu" ? a.cpu_modes : std::vector<std::string>{"shared"};
+    for (const std::string& mode : modes) bench_backend(a, name, mode, frames, sim->rig(), &w);
   }
   w.end_array().end_object();
   const std::string text = w.str();

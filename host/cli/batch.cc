@@ -83,7 +83,7 @@ int run_batch(int argc, char** argv) {
   }
 
   KernelSet kernels;
-  if (Status s = make_kernel_set({options.backend, false}, &kernels); !s.ok()) {
+  if (Status s = make_kernel_set(KernelSetOptions::of(options.backend), &kernels); !s.ok()) {
     std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
     return kExitBadInput;
   }

@@ -77,7 +77,7 @@ int run_demo(int argc, char** argv) {
   }
 
   KernelSet kernels;
-  if (Status k = make_kernel_set({run.backend, false}, &kernels); !k.ok()) {
+  if (Status k = make_kernel_set(KernelSetOptions::of(run.backend), &kernels); !k.ok()) {
     std::fprintf(stderr, "gazeflow demo: %s\n", k.message().c_str());
     return kExitBadInput;
   }

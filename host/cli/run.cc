@@ -86,7 +86,7 @@ int run_run(int argc, char** argv) {
   }
 
   KernelSet kernels;
-  if (Status s = make_kernel_set({options.backend, false}, &kernels); !s.ok()) {
+  if (Status s = make_kernel_set(KernelSetOptions::of(options.backend), &kernels); !s.ok()) {
     std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
     return kExitBadInput;
   }

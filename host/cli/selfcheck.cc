@@ -57,13 +57,13 @@ int run_selfcheck(int argc, char** argv) {
     return 2;
   }
   KernelSet kernels;
-  if (Status s = make_kernel_set({*backend, false}, &kernels); !s.ok()) {
+  if (Status s = make_kernel_set(KernelSetOptions::of(*backend), &kernels); !s.ok()) {
     std::fprintf(stderr, "gazeflow selfcheck: %s\n", s.message().c_str());
     return 1;
   }
   std::fprintf(stderr, "gazeflow: %s\n", kernels.log.c_str());
 
-  const std::string samples = "/usr/share/doc/opencv-doc/examples/data";
+  const std::string samples = selfcheck::samples_dir("/usr/share/doc/opencv-doc/examples/data");
   int failures = 0;
   for (const auto& w : {selfcheck::tracking_workload(samples), selfcheck::stereo_workload(samples)}) {
     Status s;

@@ -121,6 +121,11 @@ const char* pose_solver_name(PoseSolver s) { return s == PoseSolver::kPosit ? "p
 
 TrackerOptions tracker_options(const RunOptions& o) {
   TrackerOptions t;
+  // A machine without opencv-data (the GPU bundle, perf/gpu/) names where the cascades are.
+  if (const char* dir = std::getenv("GAZEFLOW_CASCADE_DIR"); dir && *dir) {
+    t.face_cascade = std::string(dir) + "/haarcascade_frontalface_default.xml";
+    t.gaze.eye_cascade = std::string(dir) + "/haarcascade_eye.xml";
+  }
   t.seed = o.seed;
   t.pose.camera.solver = o.pose_solver;
   t.reregister.policy = o.reregister;

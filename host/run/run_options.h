@@ -54,6 +54,8 @@ Status load_run_tasks(RunOptions* o);
 
 const char* pose_solver_name(PoseSolver s);
 
+// GAZEFLOW_CASCADE_DIR, when set, is where the Viola-Jones cascades are read from instead of
+// opencv-data's /usr/share/opencv4/haarcascades.
 TrackerOptions tracker_options(const RunOptions& o);
 SessionGraphOptions graph_options(const RunOptions& o, int sessions);
 

@@ -38,6 +38,9 @@ struct Running {
   SessionReader reader;
   std::unique_ptr<ReaderSource> source;
   std::unique_ptr<TrackerProcessor> processor;
+  // The session's own kernels where the backend prefers them (CPU), else null: shared.
+  std::unique_ptr<NccKernel> ncc;
+  std::unique_ptr<ProjectionKernel> projections;
   SessionOutput output;
   int progress_id = -1;
   Clock::time_point started, ended;
@@ -84,8 +87,9 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
   reports->assign(jobs.size(), SessionReport{});
   const TrackerOptions tracker = tracker_options(options);
 
-  // The sessions' gaze stages share the kernel set's projection kernel.
+  // Without kernels of their own, the sessions' gaze stages share the set's projection kernel.
   LockedProjectionKernel projections(*kernels.projections);
+  const bool own_kernels = kernels.make_session_ncc && kernels.make_session_projections;
   std::vector<std::unique_ptr<Running>> running;
   for (size_t i = 0; i < jobs.size(); ++i) {
     SessionReport& rep = (*reports)[i];
@@ -98,9 +102,14 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     // Chapter 6 classifies the gaze against the session's zones (or the default cabin).
     TrackerOptions session_tracker = tracker;
     if (s.ok()) s = session_zones(jobs[i].session_dir, &session_tracker.gaze.zones);
+    if (s.ok() && own_kernels) {
+      r->ncc = kernels.make_session_ncc();
+      r->projections = kernels.make_session_projections();
+    }
+    ProjectionKernel* gaze_kernel = nullptr;
+    if (options.gaze) gaze_kernel = r->projections ? r->projections.get() : &projections;
     if (s.ok())
-      s = TrackerProcessor::Create(r->reader.rig(), session_tracker,
-                                   options.gaze ? &projections : nullptr, &r->processor);
+      s = TrackerProcessor::Create(r->reader.rig(), session_tracker, gaze_kernel, &r->processor);
     // Without the gaze stage there are no zones or eyes to analyse (docs/formats.md).
     std::optional<AnalyticsSetup> analytics;
     if (options.gaze) analytics = AnalyticsSetup{AnalyticsOptions{}, options.tasks};
@@ -121,6 +130,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     SessionSpec spec;
     spec.source = r->source.get();
     spec.processor = r->processor.get();
+    spec.kernel = r->ncc.get();
     spec.on_start = [r] {
       r->started = Clock::now();
       r->has_started = true;
@@ -144,7 +154,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
 
   for (auto& rp : running) {
     Running& r = *rp;
-    const Status released = r.processor->tracker().release(*kernels.ncc);
+    const Status released = r.processor->tracker().release(r.ncc ? *r.ncc : *kernels.ncc);
     // The session is over however it ended: close its open glances and events.
     const Status finished = r.output.finish();
     SessionReport& rep = *r.report;

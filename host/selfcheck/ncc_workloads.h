@@ -2,6 +2,7 @@
 // tracking (40 features x 2 cameras x 2 textures, 21/41/61, 33x33 windows) and stereo
 // (150 features, 7-px band over 256 px of disparity, 25/61/91), on 1392x1040 frames.
 #pragma once
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ struct Workload {
   std::vector<NccTexture> textures;
   std::vector<NccJob> jobs;  // job.texture indexes `textures`
 };
+
+// Where aloeL.jpg is: GAZEFLOW_SAMPLES_DIR when set (the GPU bundle, perf/gpu/, carries it),
+// else `built_in` (opencv-doc's examples/data).
+inline std::string samples_dir(const std::string& built_in) {
+  const char* env = std::getenv("GAZEFLOW_SAMPLES_DIR");
+  return env && *env ? std::string(env) : built_in;
+}
 
 // A 1392x1040 grey frame from a real photograph (opencv-doc), the other camera shifted.
 inline std::vector<cv::Mat> stereo_frames(const std::string& samples) {

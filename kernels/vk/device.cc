@@ -152,6 +152,9 @@ DeviceInfo describe(VkPhysicalDevice device) {
   info.name = p.deviceName;
   info.software = p.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   info.api_version = p.apiVersion;
+  info.driver_version = p.driverVersion;
+  info.vendor_id = p.vendorID;
+  info.device_id = p.deviceID;
   return info;
 }
 

@@ -35,6 +35,8 @@ Status create_kernels(int index, bool validation, KernelSet* out) {
   out->ncc = std::move(ncc);
   out->projections = std::move(projections);
   out->device_handle = device;
+  out->make_session_ncc = nullptr;  // sessions share the device's kernels and batch
+  out->make_session_projections = nullptr;
   if (validation) {
     out->validation_messages = [device] { return device->validation_messages(); };
   } else {

@@ -12,6 +12,7 @@ struct DeviceInfo {
   std::string name;
   bool software = false;  // VK_PHYSICAL_DEVICE_TYPE_CPU (Mesa lavapipe, SwiftShader)
   uint32_t api_version = 0;
+  uint32_t driver_version = 0, vendor_id = 0, device_id = 0;  // what the probe cache keys on
 };
 
 // Lists the Vulkan 1.2 compute-capable devices. A missing loader or no device is an

@@ -53,11 +53,16 @@ struct GraphRun {
   int max_decoding = 0;  // most decodes of one session at once (split sources)
 };
 
+// own_kernels: each session calls a CPU kernel of its own (SessionSpec::kernel), counted in
+// own_runs, instead of the graph's shared one.
 GraphRun run_graph(const std::vector<SessionSetup>& setups, SessionGraphOptions options,
                    int kernel_sleep_us = 0, bool split_decoding = false,
-                   bool wait_for_company = false) {
+                   bool wait_for_company = false, bool own_kernels = false,
+                   std::vector<int>* own_runs = nullptr) {
   auto cpu = make_ncc_kernel_cpu();
   CountingKernel kernel(*cpu, kernel_sleep_us);
+  std::vector<std::unique_ptr<NccKernel>> own_cpu;
+  std::vector<std::unique_ptr<CountingKernel>> own;
   std::vector<std::unique_ptr<MemorySource>> sources;
   std::vector<std::unique_ptr<FakeProcessor>> processors;
   GraphRun out;
@@ -74,6 +79,11 @@ GraphRun run_graph(const std::vector<SessionSetup>& setups, SessionGraphOptions 
       SessionSpec spec;
       spec.source = sources.back().get();
       spec.processor = processors.back().get();
+      if (own_kernels) {
+        own_cpu.push_back(make_ncc_kernel_cpu());
+        own.push_back(std::make_unique<CountingKernel>(*own_cpu.back(), kernel_sleep_us));
+        spec.kernel = own.back().get();
+      }
       spec.on_start = [&] {
         const int a = ++active;
         int m = max_active.load();
@@ -98,7 +108,11 @@ GraphRun run_graph(const std::vector<SessionSetup>& setups, SessionGraphOptions 
   for (size_t i = 0; i < setups.size(); ++i) {
     out.sessions[i].violations = processors[i]->violations;
     out.max_decoding = std::max(out.max_decoding, sources[i]->max_decoding.load());
-    processors[i]->release(*cpu);
+    processors[i]->release(own_kernels ? *own_cpu[i] : *cpu);
+    if (own_kernels) {
+      EXPECT_EQ(own[i]->overlapping_runs, 0) << "session " << i;
+      if (own_runs) own_runs->push_back(own[i]->runs);
+    }
   }
   out.kernel_runs = kernel.runs;
   out.overlapping_runs = kernel.overlapping_runs;
@@ -196,6 +210,28 @@ TEST(SessionGraph, SessionsShareDispatchesAndMatchTheirSoloRuns) {
   }
 }
 
+TEST(SessionGraph, OwnKernelsBypassTheSharedNodeWithTheSameResults) {
+  const std::vector<SessionSetup> setups{setup(15, 20), setup(16, 20), setup(17, 20, 9)};
+  SessionGraphOptions o;
+  const GraphRun shared = run_graph(setups, o, 500);
+  std::vector<int> own_runs;
+  const GraphRun own = run_graph(setups, o, 500, false, false, true, &own_runs);
+  EXPECT_EQ(own.stats.requests, 0) << "a session with its own kernel used the shared node";
+  EXPECT_EQ(own.kernel_runs, 0);
+  ASSERT_EQ(own_runs.size(), setups.size());
+  int own_total = 0;
+  for (size_t i = 0; i < setups.size(); ++i) {
+    own_total += own_runs[i];
+    EXPECT_GT(own_runs[i], 0) << "session " << i;
+    EXPECT_EQ(own.sessions[i].violations, 0);
+    EXPECT_EQ(own.sessions[i].end.ok(), shared.sessions[i].end.ok()) << "session " << i;
+    EXPECT_EQ(own.sessions[i].end.message(), shared.sessions[i].end.message());
+    expect_same(own.sessions[i].results, shared.sessions[i].results,
+                "session " + std::to_string(i));
+  }
+  EXPECT_EQ(own_total, shared.stats.requests);  // one call per request, none batched
+}
+
 TEST(SessionGraph, ResultsDoNotDependOnFramesInFlight) {
   SessionGraphOptions one, many;
   one.in_flight = 1;
@@ -238,7 +274,9 @@ TEST(SessionGraph, SplitDecodingRunsAheadInParallelWithTheSameResults) {
   // Frame 1's decode waits for a second one to start beside it.
   const GraphRun waiting = run_graph({setup(41, 30)}, o, 0, true, true);
   expect_same(waiting.sessions[0].results, serial.sessions[0].results, "waiting session");
-  if (std::thread::hardware_concurrency() >= 2) EXPECT_GE(waiting.max_decoding, 2);
+  if (std::thread::hardware_concurrency() >= 2) {
+    EXPECT_GE(waiting.max_decoding, 2);
+  }
 }
 
 // A decoding error ends the session exactly as a read error does, whatever the order in which

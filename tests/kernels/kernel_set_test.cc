@@ -1,5 +1,10 @@
-// Backend choice: names parse, cpu is always available, auto never picks lavapipe.
+// Backend choice: names parse, cpu is always available, auto never picks lavapipe, and auto
+// picks by the probe's measured timings (cached) where it probes a device.
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 
 #include "kernels/kernel_set.h"
 #include "kernels/vk/vk_kernels.h"
@@ -17,7 +22,7 @@ TEST(KernelSet, ParsesBackendNames) {
 
 TEST(KernelSet, CpuIsAlwaysAvailable) {
   KernelSet k;
-  ASSERT_TRUE(make_kernel_set({Backend::kCpu, false}, &k).ok());
+  ASSERT_TRUE(make_kernel_set(KernelSetOptions::of(Backend::kCpu), &k).ok());
   EXPECT_EQ(k.backend, Backend::kCpu);
   EXPECT_STREQ(k.ncc->name(), "cpu");
   EXPECT_NE(k.log.find("cpu"), std::string::npos);
@@ -29,9 +34,54 @@ TEST(KernelSet, AutoTakesHardwareGpuOrElseCpu) {
   bool hardware = false;
   for (const auto& d : devices) hardware |= !d.software;
   KernelSet k;
-  ASSERT_TRUE(make_kernel_set({Backend::kAuto, false}, &k).ok());
-  EXPECT_EQ(k.backend, have_vulkan && hardware ? Backend::kVulkan : Backend::kCpu) << k.log;
+  KernelSetOptions o;
+  o.probe_cache = "off";
+  ASSERT_TRUE(make_kernel_set(o, &k).ok());
+  if (have_vulkan && hardware) {
+    // Either backend may win on a GPU machine; the log names both timings.
+    EXPECT_NE(k.log.find("tracking batch"), std::string::npos) << k.log;
+  } else {
+    EXPECT_EQ(k.backend, Backend::kCpu) << k.log;
+  }
   EXPECT_FALSE(k.log.empty());
+}
+
+// On lavapipe (probed only when asked) the CPU path must win, measured once and then read
+// from the cache, and the kernels handed out must be the CPU ones.
+TEST(KernelSet, AutoPicksByTheProbeAndCachesIt) {
+  std::vector<vk::DeviceInfo> devices;
+  if (!vk::probe_devices(&devices).ok()) GTEST_SKIP() << "no Vulkan device";
+  bool hardware = false;
+  for (const auto& d : devices) hardware |= !d.software;
+  if (hardware) GTEST_SKIP() << "a hardware GPU is here: the winner is not known beforehand";
+  const std::string cache = (std::filesystem::temp_directory_path() /
+                             ("gazeflow-probe-" + std::to_string(::getpid()) + "/probe.tsv"))
+                                .string();
+  KernelSetOptions o;
+  o.probe_software = true;
+  o.probe_cache = cache;
+  o.probe_runs = 1;  // lavapipe takes seconds per batch
+  KernelSet first;
+  ASSERT_TRUE(make_kernel_set(o, &first).ok());
+  EXPECT_EQ(first.backend, Backend::kCpu) << first.log;
+  EXPECT_STREQ(first.ncc->name(), "cpu");
+  EXPECT_TRUE(first.make_session_ncc) << "CPU sessions get kernels of their own";
+  EXPECT_NE(first.log.find("CPU path faster"), std::string::npos) << first.log;
+  EXPECT_NE(first.log.find("measured, cached in " + cache), std::string::npos) << first.log;
+  std::printf("%s\n", first.log.c_str());
+  KernelSet second;
+  ASSERT_TRUE(make_kernel_set(o, &second).ok());
+  EXPECT_EQ(second.backend, Backend::kCpu) << second.log;
+  EXPECT_NE(second.log.find("cached in " + cache), std::string::npos) << second.log;
+  EXPECT_EQ(second.log.find("measured"), std::string::npos) << second.log;
+  std::filesystem::remove_all(std::filesystem::path(cache).parent_path());
+}
+
+TEST(KernelSet, VulkanSetsShareTheirKernels) {
+  KernelSet k;
+  if (!make_kernel_set(KernelSetOptions::of(Backend::kVulkan), &k).ok()) GTEST_SKIP() << "no Vulkan device";
+  EXPECT_FALSE(k.make_session_ncc) << "Vulkan sessions must share the device and batch";
+  EXPECT_FALSE(k.make_session_projections);
 }
 
 }  // namespace

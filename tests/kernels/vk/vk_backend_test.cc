@@ -79,8 +79,9 @@ class VulkanBackend : public ::testing::Test {
     ASSERT_NE(ncc_, nullptr);
   }
   void TearDown() override {
-    if (set_.validation_messages)
+    if (set_.validation_messages) {
       EXPECT_EQ(set_.validation_messages(), 0) << "Vulkan validation layer reported messages";
+    }
   }
   int index_ = -1;
   KernelSet set_;
