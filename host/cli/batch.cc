@@ -1,5 +1,6 @@
-// `gazeflow batch`: many session directories in one process and one graph (kernel jobs of
-// concurrent sessions batched into shared dispatches), outputs in ROOT/<session name>/.
+// `gazeflow batch`: many session directories in one process and one graph (on Vulkan, the
+// kernel jobs of concurrent sessions batched into shared dispatches), outputs in
+// ROOT/<session name>/.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -16,8 +17,9 @@ namespace {
 const char* const kUsage =
     "usage: gazeflow batch SESSION... -o ROOT [options]\n"
     "\n"
-    "Runs `gazeflow run` on every SESSION in one process and one flow graph; the NCC kernel\n"
-    "requests of sessions running at the same time share kernel dispatches. Each session\n"
+    "Runs `gazeflow run` on every SESSION in one process and one flow graph. On Vulkan the\n"
+    "NCC kernel requests of sessions running at the same time share kernel dispatches; on\n"
+    "the CPU each session has kernels of its own (docs/graph.md). Each session\n"
     "writes ROOT/<its directory name>/poses.csv, events.csv and summary.json (clashing\n"
     "names get a -2, -3, ... suffix). Prints one line per session at the end.\n"
     "\n"
@@ -118,15 +120,19 @@ int run_batch(int argc, char** argv) {
                   out_names[i].c_str(), r.exit_code, "-", "-", "-", "-", r.message.c_str());
     code = worse_exit(code, r.exit_code);
   }
-  std::fprintf(stderr, "gazeflow batch: %lld kernel requests in %lld dispatches (at most %d per dispatch)\n",
-               static_cast<long long>(batch.requests), static_cast<long long>(batch.dispatches),
-               batch.max_requests);
+  if (batch.requests > 0)
+    std::fprintf(stderr, "gazeflow batch: %lld kernel requests in %lld dispatches (at most %d per dispatch)\n",
+                 static_cast<long long>(batch.requests), static_cast<long long>(batch.dispatches),
+                 batch.max_requests);
+  else if (kernels.make_session_ncc)
+    std::fprintf(stderr, "gazeflow batch: each session called kernels of its own (%s backend)\n",
+                 std::string(backend_name(kernels.backend)).c_str());
   return code;
 }
 
 }  // namespace
 
-GAZEFLOW_COMMAND(batch, "batch", "run many sessions in one graph with shared kernel batches",
+GAZEFLOW_COMMAND(batch, "batch", "run many sessions in one process and one flow graph",
                  run_batch);
 
 }  // namespace gazeflow::cli
