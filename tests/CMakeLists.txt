@@ -25,6 +25,9 @@ foreach(d ${test_dirs})
   add_executable(${exe} ${dir_tests})
   target_link_libraries(${exe} PRIVATE gazeflow_host gazeflow_test_support
                         GTest::gtest GTest::gtest_main)
+  if(GAZEFLOW_SANITIZE)
+    target_sources(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/keep_libraries_loaded.cc)
+  endif()
   add_dependencies(${exe} gazeflow)
   gtest_discover_tests(${exe} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                        DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
