@@ -21,6 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // A blurred-noise frame pair, the left shifted by 40 px: textured like a face region, fixed.
+// The shape of host/selfcheck's tracking workload, rebuilt here because kernels/ sits below
+// host/ (and must not read a photograph from disk at start-up).
 void probe_frames(cv::Mat* right, cv::Mat* left) {
   cv::Mat small(520, 696, CV_8UC1);
   cv::RNG rng(42);
@@ -97,6 +99,7 @@ bool read_probe_cache(const std::string& path, const std::string& key, ProbeTimi
   return false;
 }
 
+// Temporary file + rename by hand: host/io/atomic_file is a layer above kernels/.
 Status write_probe_cache(const std::string& path, const std::string& key, const ProbeTiming& t) {
   if (key.find_first_of("\t\n") != std::string::npos)
     return Status::Error("probe cache: a key holds a tab or newline");

@@ -46,14 +46,14 @@ TEST(KernelSet, AutoTakesHardwareGpuOrElseCpu) {
   EXPECT_FALSE(k.log.empty());
 }
 
-// On lavapipe (probed only when asked) the CPU path must win, measured once and then read
-// from the cache, and the kernels handed out must be the CPU ones.
+// The probe measures once and then reads the cache. On lavapipe (probed only when asked)
+// the CPU path must win and the kernels handed out must be the CPU ones; with a hardware
+// GPU either may win. scripts/setup installs lavapipe, so a Vulkan device is always here.
 TEST(KernelSet, AutoPicksByTheProbeAndCachesIt) {
   std::vector<vk::DeviceInfo> devices;
-  if (!vk::probe_devices(&devices).ok()) GTEST_SKIP() << "no Vulkan device";
+  ASSERT_TRUE(vk::probe_devices(&devices).ok()) << "no Vulkan device (lavapipe is installed by setup)";
   bool hardware = false;
   for (const auto& d : devices) hardware |= !d.software;
-  if (hardware) GTEST_SKIP() << "a hardware GPU is here: the winner is not known beforehand";
   const std::string cache = (std::filesystem::temp_directory_path() /
                              ("gazeflow-probe-" + std::to_string(::getpid()) + "/probe.tsv"))
                                 .string();
@@ -63,15 +63,19 @@ TEST(KernelSet, AutoPicksByTheProbeAndCachesIt) {
   o.probe_runs = 1;  // lavapipe takes seconds per batch
   KernelSet first;
   ASSERT_TRUE(make_kernel_set(o, &first).ok());
-  EXPECT_EQ(first.backend, Backend::kCpu) << first.log;
-  EXPECT_STREQ(first.ncc->name(), "cpu");
-  EXPECT_TRUE(first.make_session_ncc) << "CPU sessions get kernels of their own";
-  EXPECT_NE(first.log.find("CPU path faster"), std::string::npos) << first.log;
+  const bool cpu_won = first.log.find("CPU path faster") != std::string::npos;
+  EXPECT_EQ(first.backend, cpu_won ? Backend::kCpu : Backend::kVulkan) << first.log;
+  EXPECT_EQ(static_cast<bool>(first.make_session_ncc), cpu_won)
+      << "CPU sessions get kernels of their own, Vulkan ones share";
+  if (!hardware) {
+    EXPECT_TRUE(cpu_won) << first.log;
+    EXPECT_STREQ(first.ncc->name(), "cpu");
+  }
   EXPECT_NE(first.log.find("measured, cached in " + cache), std::string::npos) << first.log;
   std::printf("%s\n", first.log.c_str());
   KernelSet second;
   ASSERT_TRUE(make_kernel_set(o, &second).ok());
-  EXPECT_EQ(second.backend, Backend::kCpu) << second.log;
+  EXPECT_EQ(second.backend, first.backend) << second.log;
   EXPECT_NE(second.log.find("cached in " + cache), std::string::npos) << second.log;
   EXPECT_EQ(second.log.find("measured"), std::string::npos) << second.log;
   std::filesystem::remove_all(std::filesystem::path(cache).parent_path());
@@ -79,7 +83,8 @@ TEST(KernelSet, AutoPicksByTheProbeAndCachesIt) {
 
 TEST(KernelSet, VulkanSetsShareTheirKernels) {
   KernelSet k;
-  if (!make_kernel_set(KernelSetOptions::of(Backend::kVulkan), &k).ok()) GTEST_SKIP() << "no Vulkan device";
+  const Status s = make_kernel_set(KernelSetOptions::of(Backend::kVulkan), &k);
+  ASSERT_TRUE(s.ok()) << s.message() << " (lavapipe is installed by setup)";
   EXPECT_FALSE(k.make_session_ncc) << "Vulkan sessions must share the device and batch";
   EXPECT_FALSE(k.make_session_projections);
 }
