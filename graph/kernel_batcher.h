@@ -6,6 +6,8 @@
 //   KernelBatcher batcher(kernel);
 //   batcher.submit(request);              // any thread (prepare nodes of many sessions)
 //   for (auto& r : batcher.dispatch()) …  // one thread: runs whatever is queued, in one call
+// or, pipelined (the session graph): auto b = batcher.submit_pending() on one thread, and
+// batcher.complete(std::move(b)) on another while the next batch is packed.
 #pragma once
 #include <atomic>
 #include <cstdint>
@@ -36,6 +38,18 @@ struct BatchStats {
   int max_requests = 0;    // largest batch, in requests
 };
 
+// Requests submitted to the kernel together and not yet completed; owns the concatenated
+// jobs and results the kernel fills.
+struct KernelBatch {
+  std::vector<std::shared_ptr<KernelRequest>> requests;  // all drained, in submission order
+  std::vector<std::shared_ptr<KernelRequest>> runnable;  // those that went to the kernel
+  std::vector<cv::Mat> images;
+  std::vector<NccJob> jobs;
+  std::vector<NccResult> results;
+  NccTicket ticket;
+  Status submitted;  // NccKernel::submit's verdict
+};
+
 class KernelBatcher {
  public:
   explicit KernelBatcher(NccKernel& kernel) : kernel_(kernel) {}
@@ -49,21 +63,26 @@ class KernelBatcher {
   // results and status filled; empty when nothing was queued. One thread at a time. When
   // the batched call fails, each request is rerun alone so that an error is reported only
   // for the request that causes it (and the others' results do not depend on it).
+  // submit_pending() then complete().
   std::vector<std::shared_ptr<KernelRequest>> dispatch();
+
+  // Drains the queue into one batch and submits it (NccKernel::submit) without waiting for
+  // it; null when nothing was queued. One thread at a time. The kernel takes at most
+  // kernel.max_in_flight() batches not yet completed.
+  std::unique_ptr<KernelBatch> submit_pending();
+  // Waits for the batch (NccKernel::collect), splits its results and returns its requests
+  // with results and status filled, as dispatch(). May run on another thread than
+  // submit_pending(), one batch at a time.
+  std::vector<std::shared_ptr<KernelRequest>> complete(std::unique_ptr<KernelBatch> batch);
 
   BatchStats stats() const;
 
  private:
-  Status run_batch(const std::vector<std::shared_ptr<KernelRequest>>& batch);
 
   NccKernel& kernel_;
   tbb::concurrent_queue<std::shared_ptr<KernelRequest>> queue_;
   std::atomic<int64_t> dispatches_{0}, requests_{0}, jobs_{0};
   std::atomic<int> max_requests_{0};
-  // Scratch reused across dispatches (dispatch() is single-threaded).
-  std::vector<cv::Mat> images_;
-  std::vector<NccJob> jobs_buf_;
-  std::vector<NccResult> results_buf_;
 };
 
 }  // namespace gazeflow

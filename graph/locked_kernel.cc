@@ -33,6 +33,12 @@ Status LockedKernel::run(std::span<const cv::Mat> images, std::span<const NccJob
   return locked(mutex_, [&] { return inner_.run(images, jobs, results, options, maps); });
 }
 
+Status LockedKernel::submit(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                            std::span<NccResult> results, const NccRunOptions& options,
+                            NccMaps* maps, NccTicket* ticket) {
+  return locked(mutex_, [&] { return inner_.submit(images, jobs, results, options, maps, ticket); });
+}
+
 Status LockedProjectionKernel::run(std::span<const cv::Mat> images,
                                    std::span<const ProjectionJob> jobs,
                                    std::span<ProjectionResult> results) {

@@ -22,6 +22,13 @@ class LockedKernel final : public NccKernel {
   Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
              std::span<NccResult> results, const NccRunOptions& options = {},
              NccMaps* maps = nullptr) override;
+  int max_in_flight() const override { return inner_.max_in_flight(); }
+  Status submit(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                std::span<NccResult> results, const NccRunOptions& options, NccMaps* maps,
+                NccTicket* ticket) override;
+  // Not under the mutex: collect() may overlap the other calls (NccKernel::submit), and a
+  // thread waiting for the device must not hold up the sessions' texture updates.
+  Status collect(NccTicket* ticket) override { return inner_.collect(ticket); }
 
   NccKernel& inner() { return inner_; }
 

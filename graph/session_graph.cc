@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <mutex>
+#include <thread>
 #include <tuple>
 
 #include <tbb/flow_graph.h>
@@ -53,9 +56,14 @@ std::string frame_prefix(const FrameWork& w) {
 }  // namespace
 
 struct SessionGraph::Impl {
+  using KernelNode = flow::async_node<flow::continue_msg, flow::continue_msg>;
+
   Impl(SessionGraph& owner)
       : owner(owner),
-        kernel_node(g, flow::serial, [this](flow::continue_msg) { return dispatch(); }),
+        kernel_node(g, flow::serial,
+                    [this](const flow::continue_msg&, KernelNode::gateway_type& gateway) {
+                      submit_pending(gateway);
+                    }),
         background_node(g, flow::unlimited, [](const std::shared_ptr<BackgroundJob>& job) {
           job->run();  // a no-op when the tracker already ran it itself
           return flow::continue_msg();
@@ -69,14 +77,25 @@ struct SessionGraph::Impl {
     }
   }
 
-  flow::continue_msg dispatch();
+  void submit_pending(KernelNode::gateway_type& gateway);
+  void complete_batches();
   void start_next();
 
   SessionGraph& owner;
   flow::graph g;
   // Shared by every session: each prepare that queued a request sends one tick; a tick
-  // drains whatever is queued by then into one kernel call (later ticks may find nothing).
-  flow::function_node<flow::continue_msg, flow::continue_msg> kernel_node;
+  // submits whatever is queued by then as one batch (later ticks may find nothing) unless
+  // the kernel already has max_in_flight batches, and returns without waiting for it.
+  KernelNode kernel_node;
+  // Batches submitted and not yet completed. The completion thread waits for each on the
+  // device, hands its frames to their sessions' finish and ticks the kernel node again, so
+  // that no TBB worker ever waits for the device and packing batch k+1 overlaps batch k.
+  int max_in_flight = 1;
+  std::atomic<int> in_flight{0};
+  std::mutex submitted_mutex;
+  std::condition_variable submitted_cv;
+  std::deque<std::unique_ptr<KernelBatch>> submitted;
+  bool stopping = false;
   // Work off the frame path (bundle adjustment, §5.4.2), any number at a time. Results are
   // applied at a frame fixed when the job was handed over, so timing never changes them.
   flow::function_node<std::shared_ptr<BackgroundJob>, flow::continue_msg> background_node;
@@ -324,12 +343,47 @@ struct Session {
 
 }  // namespace
 
-flow::continue_msg SessionGraph::Impl::dispatch() {
-  for (auto& r : owner.batcher_.dispatch()) {
-    auto w = std::static_pointer_cast<FrameWork>(r);
-    w->session->finish.try_put(w);
+void SessionGraph::Impl::submit_pending(KernelNode::gateway_type& gateway) {
+  if (in_flight.load() >= max_in_flight) return;  // complete_batches() ticks again
+  // An exception here fails the graph (SessionGraph::run), never hangs it.
+  std::unique_ptr<KernelBatch> batch = owner.batcher_.submit_pending();
+  if (!batch) return;
+  ++in_flight;
+  gateway.reserve_wait();  // the graph is not done while the batch is out
+  {
+    std::lock_guard<std::mutex> lock(submitted_mutex);
+    submitted.push_back(std::move(batch));
   }
-  return flow::continue_msg();
+  submitted_cv.notify_one();
+}
+
+void SessionGraph::Impl::complete_batches() {
+  for (;;) {
+    std::unique_ptr<KernelBatch> batch;
+    {
+      std::unique_lock<std::mutex> lock(submitted_mutex);
+      submitted_cv.wait(lock, [this] { return stopping || !submitted.empty(); });
+      if (submitted.empty()) return;  // stopping, and nothing left
+      batch = std::move(submitted.front());
+      submitted.pop_front();
+    }
+    const auto requests = batch->requests;
+    std::vector<std::shared_ptr<KernelRequest>> done;
+    try {
+      done = owner.batcher_.complete(std::move(batch));
+    } catch (...) {
+      const Status s = Status::Error(exception_text(std::current_exception()));
+      for (const auto& r : requests) r->status = s;
+      done = requests;
+    }
+    for (auto& r : done) {
+      auto w = std::static_pointer_cast<FrameWork>(r);
+      w->session->finish.try_put(w);
+    }
+    --in_flight;
+    kernel_node.try_put(flow::continue_msg());  // requests queued while the kernel was full
+    kernel_node.gateway().release_wait();
+  }
 }
 
 void SessionGraph::Impl::start_next() {
@@ -366,12 +420,23 @@ Status SessionGraph::run() {
   const size_t first = options_.max_concurrent_sessions > 0
                            ? std::min(n, static_cast<size_t>(options_.max_concurrent_sessions))
                            : n;
+  impl_->max_in_flight = std::max(1, locked_.max_in_flight());
+  impl_->stopping = false;
+  std::thread completer([this] { impl_->complete_batches(); });
+  Status failed;
   try {
     for (size_t i = 0; i < first; ++i) impl_->start_next();
     impl_->g.wait_for_all();
   } catch (...) {
-    return Status::Error("session graph: " + exception_text(std::current_exception()));
+    failed = Status::Error("session graph: " + exception_text(std::current_exception()));
   }
+  {
+    std::lock_guard<std::mutex> lock(impl_->submitted_mutex);
+    impl_->stopping = true;
+  }
+  impl_->submitted_cv.notify_one();
+  completer.join();
+  if (!failed.ok()) return failed;
   for (size_t i = 0; i < n; ++i)
     if (!impl_->sessions[i]->ended)
       return Status::Error("session graph: session " + std::to_string(i) + " did not finish");

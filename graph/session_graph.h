@@ -1,9 +1,11 @@
 // The TBB flow graph that runs one or many sessions (docs/graph.md). Per session:
 //   source -> limiter(in_flight) -> decode -> sequencer -> token(1) -> prepare -> [kernel] -> finish
 //          -> sequencer -> sink (-> limiter), finish -> token
-// where [kernel] is one serial node shared by every session that concatenates the requests
-// pending at the same time into one NccKernel::run call (KernelBatcher), or, for a session
-// with a kernel of its own (SessionSpec::kernel: the CPU path), a direct call from prepare.
+// where [kernel] is one serial async node shared by every session that concatenates the
+// requests pending at the same time into one NccKernel::submit (KernelBatcher) and leaves
+// the wait to a completion thread, up to the kernel's max_in_flight batches at once; or, for
+// a session with a kernel of its own (SessionSpec::kernel: the CPU path), a direct call from
+// prepare.
 //
 //   SessionGraph graph(kernel, {});
 //   graph.add_session(spec);  // source, processor, on_result, on_end

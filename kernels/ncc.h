@@ -74,6 +74,11 @@ struct NccRunOptions {
   bool want_size_maps = false; // also fill NccMaps::per_size
 };
 
+// A batch submitted to a kernel and not yet collected (NccKernel::submit / collect).
+struct NccTicket {
+  int slot = -1;  // the kernel's in-flight slot; -1: the batch already ran in submit()
+};
+
 // Zero-variance patches or image regions score 0 (never NaN). Scores follow
 // cv::matchTemplate(TM_CCOEFF_NORMED) per size.
 class NccKernel {
@@ -92,6 +97,27 @@ class NccKernel {
   virtual Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
                      std::span<NccResult> results, const NccRunOptions& options = {},
                      NccMaps* maps = nullptr) = 0;
+
+  // The pipelined host (docs/backends.md): submit() checks a batch and starts it; collect()
+  // blocks until it has run and fills the `results` (and `maps`) given to submit(), whose
+  // storage must stay alive and untouched until then. The images may go once submit()
+  // returns. At most max_in_flight() batches are submitted and not yet collected (one more
+  // is an error). collect() may run on another thread, at the same time as submit() and the
+  // texture calls (it reads only its batch's own buffers); every other call is one thread at
+  // a time. A texture changed after submit() is not seen by that batch. Each ticket is
+  // collected once. The default runs the batch inside submit(): a CPU kernel has no device
+  // to overlap with.
+  virtual int max_in_flight() const { return 1; }
+  virtual Status submit(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                        std::span<NccResult> results, const NccRunOptions& options,
+                        NccMaps* maps, NccTicket* ticket) {
+    ticket->slot = -1;
+    return run(images, jobs, results, options, maps);
+  }
+  virtual Status collect(NccTicket* ticket) {
+    ticket->slot = -1;
+    return Status::Ok();
+  }
 };
 
 // The portable, vectorised CPU implementation (always available).

@@ -125,8 +125,9 @@ int parse(int argc, char** argv, Args* a) {
   return 0;
 }
 
-// The kernel with the wall time spent in run() (one caller at a time: the graph's kernel
-// node, or the one session that owns it).
+// The kernel with the wall time during which it had work: a run, or batches between
+// their submit and the end of their collect (several may overlap: the union is counted).
+// run/submit come from one caller at a time, collect from another thread.
 class TimedKernel final : public NccKernel {
  public:
   explicit TimedKernel(NccKernel& inner) : inner_(inner) {}
@@ -137,15 +138,43 @@ class TimedKernel final : public NccKernel {
   Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
              std::span<NccResult> results, const NccRunOptions& options = {},
              NccMaps* maps = nullptr) override {
-    const auto t0 = Clock::now();
+    begin();
     Status s = inner_.run(images, jobs, results, options, maps);
-    run_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    end();
     return s;
   }
-  double run_s() const { return run_s_; }
+  int max_in_flight() const override { return inner_.max_in_flight(); }
+  Status submit(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                std::span<NccResult> results, const NccRunOptions& options, NccMaps* maps,
+                NccTicket* ticket) override {
+    begin();
+    Status s = inner_.submit(images, jobs, results, options, maps, ticket);
+    if (!s.ok()) end();
+    return s;
+  }
+  Status collect(NccTicket* ticket) override {
+    Status s = inner_.collect(ticket);
+    end();
+    return s;
+  }
+  double run_s() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return run_s_;
+  }
 
  private:
+  void begin() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (busy_++ == 0) since_ = Clock::now();
+  }
+  void end() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (--busy_ == 0) run_s_ += std::chrono::duration<double>(Clock::now() - since_).count();
+  }
   NccKernel& inner_;
+  mutable std::mutex mutex_;
+  int busy_ = 0;
+  Clock::time_point since_;
   double run_s_ = 0;
 };
 

@@ -219,7 +219,7 @@ int Device::memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
   return fallback;
 }
 
-Status Device::submit_and_wait(VkCommandBuffer cmd, VkFence fence) {
+Status Device::submit(VkCommandBuffer cmd, VkFence fence) {
   auto submit = vk_struct<VkSubmitInfo>(VK_STRUCTURE_TYPE_SUBMIT_INFO);
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &cmd;
@@ -229,11 +229,20 @@ Status Device::submit_and_wait(VkCommandBuffer cmd, VkFence fence) {
     r = vkQueueSubmit(queue_, 1, &submit, fence);
   }
   if (r != VK_SUCCESS) return Status::Error(vk_error("vkQueueSubmit", r));
-  r = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX);
+  return Status::Ok();
+}
+
+Status Device::wait(VkFence fence) {
+  VkResult r = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX);
   if (r != VK_SUCCESS) return Status::Error(vk_error("vkWaitForFences", r));
   r = vkResetFences(device_, 1, &fence);
   if (r != VK_SUCCESS) return Status::Error(vk_error("vkResetFences", r));
   return Status::Ok();
+}
+
+Status Device::submit_and_wait(VkCommandBuffer cmd, VkFence fence) {
+  Status s = submit(cmd, fence);
+  return s.ok() ? wait(fence) : s;
 }
 
 }  // namespace gazeflow::vk

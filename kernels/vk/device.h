@@ -67,7 +67,11 @@ class Device {
   int memory_type(uint32_t type_bits, VkMemoryPropertyFlags required,
                   VkMemoryPropertyFlags preferred = 0) const;
   uint32_t queue_family() const { return queue_family_; }
-  // Submits one recorded command buffer and blocks until the device has executed it.
+  // Submits one recorded command buffer; `fence` (unsignalled) signals when it has run.
+  Status submit(VkCommandBuffer cmd, VkFence fence);
+  // Blocks until `fence` signals, then resets it.
+  Status wait(VkFence fence);
+  // submit() then wait().
   Status submit_and_wait(VkCommandBuffer cmd, VkFence fence);
   int validation_messages() const { return instance_->validation_messages(); }
 

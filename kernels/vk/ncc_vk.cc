@@ -1,6 +1,8 @@
 // Vulkan multisize ZNCC (thesis §4.1.2, eq. 4.7-4.9): the whole batch of jobs is scored by
-// one dispatch and its peaks found by a second (eq. 4.8), in one submission; the host fits
+// one dispatch and its peaks found by a second (eq. 4.8), in one submission; collect() fits
 // the sub-pixel parabolas from the values the peak records carry (kernels/vk/peak_record.h).
+// Each in-flight slot has its own atlas copy, brought up to date from atlas_host_ when the
+// slot is next used, so a texture update never touches bytes a running batch reads.
 #include "kernels/vk/ncc_vk.h"
 
 #include <algorithm>
@@ -22,42 +24,38 @@ constexpr uint32_t kPeakGroup = 64;
 // Integer sums stay exact up to this patch side (255^2 * 255^2 < 2^32).
 constexpr uint32_t kPatchCap = 255;
 
-// Mirrors `struct Job` of ncc_multisize.comp (std430: 6 x 16 bytes).
-struct GpuJob {
-  uint32_t image[4];   // first byte, row pitch, height, first texture byte
-  uint32_t shape[4];   // S, K, first output float, unused
-  int32_t window[4];   // x, y, w, h
-  uint32_t sizes[4];
-  uint32_t sum_t[4];
-  float var_t[4];
-};
-static_assert(sizeof(GpuJob) == 96);
-
 uint32_t words(uint32_t bytes) { return (bytes + 3u) & ~3u; }
 
 }  // namespace
 
-NccKernelVk::NccKernelVk(std::shared_ptr<Device> device)
-    : device_(device),
-      images_(device, StagedBuffer::Direction::kUpload),
-      device_atlas_(device, StagedBuffer::Direction::kUpload),
-      jobs_(device, StagedBuffer::Direction::kUpload),
-      tiles_(device, StagedBuffer::Direction::kUpload),
-      maps_(device, StagedBuffer::Direction::kDownload),
-      records_(device, StagedBuffer::Direction::kDownload) {}
+NccKernelVk::Batch::Batch(const std::shared_ptr<Device>& device)
+    : images(device, StagedBuffer::Direction::kUpload),
+      atlas(device, StagedBuffer::Direction::kUpload),
+      jobs(device, StagedBuffer::Direction::kUpload),
+      tiles(device, StagedBuffer::Direction::kUpload),
+      maps(device, StagedBuffer::Direction::kDownload),
+      records(device, StagedBuffer::Direction::kDownload) {}
+
+NccKernelVk::NccKernelVk(std::shared_ptr<Device> device) : device_(std::move(device)) {}
 
 Status NccKernelVk::create(std::shared_ptr<Device> device, std::unique_ptr<NccKernelVk>* out) {
   auto k = std::unique_ptr<NccKernelVk>(new NccKernelVk(device));
   // No shared memory: the patch side is bounded only by exact integer sums.
   k->max_patch_ = static_cast<int>(kPatchCap);
   const uint32_t spec[] = {kGroup, kStrip};
-  Status s = ComputePipeline::create(device, "ncc_multisize", 5, sizeof(uint32_t), spec, &k->pipeline_);
+  Status s = ComputePipeline::create(device, "ncc_multisize", 5, sizeof(uint32_t), spec,
+                                     &k->pipeline_, kInFlight);
   if (!s.ok()) return s;
   const uint32_t peak_spec[] = {kPeakGroup, static_cast<uint32_t>(kNccSizePeakRadius)};
-  s = ComputePipeline::create(device, "ncc_peaks", 3, sizeof(uint32_t), peak_spec, &k->peaks_);
+  s = ComputePipeline::create(device, "ncc_peaks", 3, sizeof(uint32_t), peak_spec, &k->peaks_,
+                              kInFlight);
   if (!s.ok()) return s;
-  s = Sequence::create(device, &k->sequence_);
-  if (!s.ok()) return s;
+  for (int i = 0; i < kInFlight; ++i) {
+    auto b = std::make_unique<Batch>(device);
+    s = Sequence::create(device, &b->sequence);
+    if (!s.ok()) return s;
+    k->batches_.push_back(std::move(b));
+  }
   *out = std::move(k);
   return Status::Ok();
 }
@@ -92,7 +90,17 @@ void NccKernelVk::place(int id) {
     t.sum_t[k] = static_cast<uint32_t>(sum);
     t.var_t[k] = static_cast<float>(n * sum2 - sum * sum);
   }
-  dirty_.emplace_back(t.offset, t.offset + t.capacity);
+  for (auto& b : batches_) {
+    if (b->atlas_all_stale) continue;
+    // A slot left unused for long would collect ranges without end: past a bound, it
+    // takes the whole atlas when next used.
+    if (b->stale.size() >= 4096) {
+      b->stale.clear();
+      b->atlas_all_stale = true;
+    } else {
+      b->stale.emplace_back(t.offset, t.offset + t.capacity);
+    }
+  }
 }
 
 void NccKernelVk::compact() {
@@ -101,12 +109,15 @@ void NccKernelVk::compact() {
     if (atlas_.find(static_cast<int>(id))) live += slots_[id].capacity;
   if (atlas_host_.size() <= 4096 || 2 * live >= atlas_host_.size()) return;
   atlas_host_.clear();
-  dirty_.clear();
   for (size_t id = 0; id < slots_.size(); ++id) {
     slots_[id] = Slot{};
     if (atlas_.find(static_cast<int>(id))) place(static_cast<int>(id));
   }
-  atlas_all_dirty_ = true;
+  // Batches in flight keep their own copies; the others take the new layout whole.
+  for (auto& b : batches_) {
+    b->stale.clear();
+    b->atlas_all_stale = true;
+  }
 }
 
 Status NccKernelVk::add_texture(const NccTexture& texture, int* id) {
@@ -132,22 +143,37 @@ Status NccKernelVk::remove_texture(int id) {
   return atlas_.remove(id);
 }
 
-Status NccKernelVk::sync_atlas() {
+Status NccKernelVk::sync_atlas(Batch& b, VkCommandBuffer cmd, uint64_t* bytes) {
+  *bytes = 0;
   bool reallocated = false;
-  Status s = device_atlas_.reserve(std::max<size_t>(atlas_host_.size(), 4), &reallocated);
+  Status s = b.atlas.reserve(std::max<size_t>(atlas_host_.size(), 4), &reallocated);
   if (!s.ok()) return s;
-  if (reallocated) atlas_all_dirty_ = true;  // a new device buffer holds nothing yet
-  auto* dst = static_cast<uint8_t*>(device_atlas_.host());
-  if (atlas_all_dirty_) {
-    dirty_.assign(1, {0u, static_cast<uint32_t>(atlas_host_.size())});
+  if (reallocated || b.atlas_all_stale) b.stale.assign(1, {0u, static_cast<uint32_t>(atlas_host_.size())});
+  auto* dst = static_cast<uint8_t*>(b.atlas.host());
+  for (const auto& [begin, end] : b.stale) {
+    if (end <= begin) continue;
+    std::memcpy(dst + begin, atlas_host_.data() + begin, end - begin);
+    b.atlas.record_upload(cmd, begin, end - begin);
+    *bytes += end - begin;
   }
-  for (const auto& [b, e] : dirty_) std::memcpy(dst + b, atlas_host_.data() + b, e - b);
+  b.stale.clear();
+  b.atlas_all_stale = false;
   return Status::Ok();
 }
 
 Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
                         std::span<NccResult> results, const NccRunOptions& options,
                         NccMaps* maps) {
+  NccTicket ticket;
+  Status s = submit(images, jobs, results, options, maps, &ticket);
+  if (!s.ok()) return s;
+  return collect(&ticket);
+}
+
+Status NccKernelVk::submit(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                           std::span<NccResult> results, const NccRunOptions& options,
+                           NccMaps* maps, NccTicket* ticket) {
+  ticket->slot = -1;
   if (results.size() < jobs.size())
     return Status::Error("NCC run: " + std::to_string(results.size()) + " results for " +
                          std::to_string(jobs.size()) + " jobs");
@@ -160,11 +186,6 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
   if (!s.ok()) return s;
 
   // Validate, clip (same rule as the CPU backend) and lay out the outputs.
-  std::vector<GpuJob> gpu;
-  std::vector<int> gpu_of(jobs.size(), -1);
-  std::vector<std::array<uint32_t, 4>> tiles;
-  std::vector<bool> used(images.size(), false);
-  uint64_t out_floats = 0;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const NccJob& job = jobs[i];
     const std::string where = "NCC job " + std::to_string(i);
@@ -179,7 +200,22 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
                            ") is larger than image " + std::to_string(job.image) + " (" +
                            std::to_string(img.cols) + "x" + std::to_string(img.rows) + ")");
   }
+  // The lowest free slot, so that a caller with one batch at a time always uses slot 0
+  // (and uploads each texture change once).
+  int slot = -1;
+  for (int i = 0; i < kInFlight && slot < 0; ++i)
+    if (!batches_[i]->busy.load(std::memory_order_acquire)) slot = i;
+  if (slot < 0)
+    return Status::Error("NCC submit: " + std::to_string(kInFlight) +
+                         " batches already in flight (collect one first)");
+  Batch& b = *batches_[slot];
   compact();
+  std::vector<GpuJob>& gpu = b.gpu;
+  gpu.clear();
+  b.gpu_of.assign(jobs.size(), -1);
+  std::vector<std::array<uint32_t, 4>> tiles;
+  std::vector<bool> used(images.size(), false);
+  uint64_t out_floats = 0;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const NccJob& job = jobs[i];
     const NccAtlasEntry& e = *atlas_.find(job.texture);
@@ -216,7 +252,7 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
         tiles.push_back({index, x, y, gx});
     out_floats += uint64_t(1 + K) * r.window.area();
     used[job.image] = true;
-    gpu_of[i] = static_cast<int>(index);
+    b.gpu_of[i] = static_cast<int>(index);
     gpu.push_back(g);
   }
   if (gpu.empty()) return Status::Ok();  // nothing to score: no dispatch
@@ -225,105 +261,123 @@ Status NccKernelVk::run(std::span<const cv::Mat> images, std::span<const NccJob>
     return Status::Error("ncc run: maps of " + std::to_string(out_floats * 4) +
                          " bytes exceed the device's storage buffer range");
 
-  // Host side of every buffer.
+  // Host side of every buffer of the slot.
   std::vector<uint32_t> offsets;
   uint64_t image_bytes = 0;
-  s = pack_images(images, used, &images_, &offsets, &image_bytes);
+  s = pack_images(images, used, &b.images, &offsets, &image_bytes);
   if (!s.ok()) return s;
   if (image_bytes > max_range) return Status::Error("ncc run: images exceed the device's storage buffer range");
   for (size_t i = 0; i < jobs.size(); ++i)
-    if (gpu_of[i] >= 0) gpu[gpu_of[i]].image[0] = offsets[jobs[i].image];
+    if (b.gpu_of[i] >= 0) gpu[b.gpu_of[i]].image[0] = offsets[jobs[i].image];
   const uint64_t job_bytes = gpu.size() * sizeof(GpuJob);
   const uint64_t tile_bytes = tiles.size() * sizeof(tiles[0]);
-  s = jobs_.reserve(job_bytes);
-  if (s.ok()) s = tiles_.reserve(tile_bytes);
-  if (s.ok()) s = maps_.reserve(out_floats * 4);
+  s = b.jobs.reserve(job_bytes);
+  if (s.ok()) s = b.tiles.reserve(tile_bytes);
+  if (s.ok()) s = b.maps.reserve(out_floats * 4);
   const uint64_t record_bytes = gpu.size() * sizeof(PeakRecord);
-  if (s.ok()) s = records_.reserve(record_bytes);
-  if (s.ok()) s = sync_atlas();
+  if (s.ok()) s = b.records.reserve(record_bytes);
   if (!s.ok()) return s;
-  std::memcpy(jobs_.host(), gpu.data(), job_bytes);
-  std::memcpy(tiles_.host(), tiles.data(), tile_bytes);
-  // Buffers may have been reallocated by reserve(): rebinding is cheap, so always rebind.
-  const BufferRange ranges[] = {{images_.device_buffer(), images_.capacity()},
-                                {device_atlas_.device_buffer(), device_atlas_.capacity()},
-                                {jobs_.device_buffer(), jobs_.capacity()},
-                                {tiles_.device_buffer(), tiles_.capacity()},
-                                {maps_.device_buffer(), maps_.capacity()}};
-  pipeline_->bind(ranges);
-  const BufferRange peak_ranges[] = {{jobs_.device_buffer(), jobs_.capacity()},
-                                     {maps_.device_buffer(), maps_.capacity()},
-                                     {records_.device_buffer(), records_.capacity()}};
-  peaks_->bind(peak_ranges);
-  const bool want_maps = maps && (options.want_maps || options.want_size_maps);
+  std::memcpy(b.jobs.host(), gpu.data(), job_bytes);
+  std::memcpy(b.tiles.host(), tiles.data(), tile_bytes);
+  b.want_maps = maps && (options.want_maps || options.want_size_maps);
 
-  // One command buffer: uploads, one dispatch, download.
-  s = sequence_->begin();
+  // One command buffer: uploads, the two dispatches, download. The slot's descriptor
+  // sets are free (its last batch was collected); buffers may have been reallocated by
+  // reserve(), and rebinding is cheap, so always rebind.
+  s = b.sequence->begin();
   if (!s.ok()) return s;
-  VkCommandBuffer cmd = sequence_->cmd();
-  images_.record_upload(cmd, 0, image_bytes);
-  jobs_.record_upload(cmd, 0, job_bytes);
-  tiles_.record_upload(cmd, 0, tile_bytes);
+  VkCommandBuffer cmd = b.sequence->cmd();
   uint64_t atlas_bytes = 0;
-  for (const auto& [b, e] : dirty_) {
-    device_atlas_.record_upload(cmd, b, e - b);
-    atlas_bytes += e - b;
-  }
-  if (!images_.unified())
-    sequence_->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  s = sync_atlas(b, cmd, &atlas_bytes);
+  if (!s.ok()) return s;
+  const BufferRange ranges[] = {{b.images.device_buffer(), b.images.capacity()},
+                                {b.atlas.device_buffer(), b.atlas.capacity()},
+                                {b.jobs.device_buffer(), b.jobs.capacity()},
+                                {b.tiles.device_buffer(), b.tiles.capacity()},
+                                {b.maps.device_buffer(), b.maps.capacity()}};
+  pipeline_->bind(ranges, static_cast<uint32_t>(slot));
+  const BufferRange peak_ranges[] = {{b.jobs.device_buffer(), b.jobs.capacity()},
+                                     {b.maps.device_buffer(), b.maps.capacity()},
+                                     {b.records.device_buffer(), b.records.capacity()}};
+  peaks_->bind(peak_ranges, static_cast<uint32_t>(slot));
+  b.images.record_upload(cmd, 0, image_bytes);
+  b.jobs.record_upload(cmd, 0, job_bytes);
+  b.tiles.record_upload(cmd, 0, tile_bytes);
+  if (!b.images.unified())
+    b.sequence->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
   const uint32_t n_tiles = static_cast<uint32_t>(tiles.size());
-  pipeline_->record(cmd, &n_tiles, n_tiles);
-  sequence_->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  pipeline_->record(cmd, &n_tiles, n_tiles, static_cast<uint32_t>(slot));
+  b.sequence->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
   const uint32_t n_jobs = static_cast<uint32_t>(gpu.size());
-  peaks_->record(cmd, &n_jobs, n_jobs);
+  peaks_->record(cmd, &n_jobs, n_jobs, static_cast<uint32_t>(slot));
   // Only the records come back, and the maps when a caller asked for them.
-  const bool staged = !records_.unified() || (want_maps && !maps_.unified());
+  const bool staged = !b.records.unified() || (b.want_maps && !b.maps.unified());
   if (staged) {
-    sequence_->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-    if (!records_.unified()) records_.record_download(cmd, record_bytes);
-    if (want_maps && !maps_.unified()) maps_.record_download(cmd, out_floats * 4);
+    b.sequence->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+    if (!b.records.unified()) b.records.record_download(cmd, record_bytes);
+    if (b.want_maps && !b.maps.unified()) b.maps.record_download(cmd, out_floats * 4);
   }
   // What the host reads was written by the peak shader (unified memory) or by the copies.
-  sequence_->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
-  s = sequence_->submit_and_wait();
-  if (!s.ok()) return s;
-  if (!dirty_.empty()) {
+  b.sequence->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+  s = b.sequence->submit();
+  if (!s.ok()) {
+    // The slot's atlas copy may be half written: it takes the whole atlas next time.
+    b.atlas_all_stale = true;
+    return s;
+  }
+  if (atlas_bytes > 0) {
     ++atlas_uploads_;
     atlas_bytes_uploaded_ += atlas_bytes;
   }
-  dirty_.clear();
-  atlas_all_dirty_ = false;
-
-  bytes_downloaded_ = record_bytes + (want_maps ? out_floats * 4 : 0);
-
-  // The device's peaks, fitted on the host (peak_record.h).
-  const auto* records = static_cast<const PeakRecord*>(records_.host());
-  const float* out = static_cast<const float*>(maps_.host());
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    if (gpu_of[i] < 0) continue;
-    const GpuJob& g = gpu[gpu_of[i]];
-    NccResult& r = results[i];
-    const int K = static_cast<int>(g.shape[1]);
-    result_from_record(records[gpu_of[i]], r.window, K, &r);
-    r.valid = true;
-    if (!want_maps) continue;
-    const size_t plane = size_t(r.window.area());
-    const float* combined = out + g.shape[2];
-    std::array<const float*, kMaxNccSizes> per_size{};
-    for (int k = 0; k < K; ++k) per_size[k] = combined + (k + 1) * plane;
-    const cv::Size shape = r.window.size();
-    if (options.want_maps)
-      maps->combined[i] = cv::Mat(shape, CV_32F, const_cast<float*>(combined)).clone();
-    if (options.want_size_maps)
-      for (int k = 0; k < K; ++k)
-        maps->per_size[i].push_back(cv::Mat(shape, CV_32F, const_cast<float*>(per_size[k])).clone());
-  }
+  bytes_downloaded_ = record_bytes + (b.want_maps ? out_floats * 4 : 0);
+  b.out_results = results;
+  b.out_maps = maps;
+  b.options = options;
+  b.busy.store(true, std::memory_order_release);
+  ticket->slot = slot;
   return Status::Ok();
+}
+
+Status NccKernelVk::collect(NccTicket* ticket) {
+  const int slot = ticket->slot;
+  ticket->slot = -1;
+  if (slot < 0) return Status::Ok();  // nothing was dispatched
+  if (slot >= kInFlight || !batches_[slot]->busy.load(std::memory_order_acquire))
+    return Status::Error("NCC collect: slot " + std::to_string(slot) + " holds no batch");
+  Batch& b = *batches_[slot];
+  Status s = b.sequence->wait();
+  if (s.ok()) {
+    // The device's peaks, fitted on the host (peak_record.h).
+    const auto* records = static_cast<const PeakRecord*>(b.records.host());
+    const float* out = static_cast<const float*>(b.maps.host());
+    for (size_t i = 0; i < b.gpu_of.size(); ++i) {
+      if (b.gpu_of[i] < 0) continue;
+      const GpuJob& g = b.gpu[b.gpu_of[i]];
+      NccResult& r = b.out_results[i];
+      const int K = static_cast<int>(g.shape[1]);
+      result_from_record(records[b.gpu_of[i]], r.window, K, &r);
+      r.valid = true;
+      if (!b.want_maps) continue;
+      const size_t plane = size_t(r.window.area());
+      const float* combined = out + g.shape[2];
+      const cv::Size shape = r.window.size();
+      if (b.options.want_maps)
+        b.out_maps->combined[i] = cv::Mat(shape, CV_32F, const_cast<float*>(combined)).clone();
+      if (b.options.want_size_maps)
+        for (int k = 0; k < K; ++k)
+          b.out_maps->per_size[i].push_back(
+              cv::Mat(shape, CV_32F, const_cast<float*>(combined + (k + 1) * plane)).clone());
+    }
+  }
+  b.out_results = {};
+  b.out_maps = nullptr;
+  b.busy.store(false, std::memory_order_release);
+  return s;
 }
 
 }  // namespace gazeflow::vk

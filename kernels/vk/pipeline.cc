@@ -20,7 +20,8 @@ ComputePipeline::~ComputePipeline() {
 Status ComputePipeline::create(std::shared_ptr<Device> device, const std::string& shader,
                                uint32_t n_buffers, uint32_t push_bytes,
                                std::span<const uint32_t> specialization,
-                               std::unique_ptr<ComputePipeline>* out) {
+                               std::unique_ptr<ComputePipeline>* out, uint32_t n_sets) {
+  n_sets = std::max(1u, n_sets);
   auto p = std::unique_ptr<ComputePipeline>(new ComputePipeline());
   p->device_ = device;
   p->n_buffers_ = n_buffers;
@@ -72,31 +73,33 @@ Status ComputePipeline::create(std::shared_ptr<Device> device, const std::string
   r = vkCreateComputePipelines(d, VK_NULL_HANDLE, 1, &info, nullptr, &p->pipeline_);
   if (r != VK_SUCCESS) return Status::Error(shader + ": " + vk_error("vkCreateComputePipelines", r));
 
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n_buffers};
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n_buffers * n_sets};
   auto pool = vk_struct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
-  pool.maxSets = 1;
+  pool.maxSets = n_sets;
   pool.poolSizeCount = 1;
   pool.pPoolSizes = &size;
   r = vkCreateDescriptorPool(d, &pool, nullptr, &p->pool_);
   if (r != VK_SUCCESS) return Status::Error(vk_error("vkCreateDescriptorPool", r));
   auto alloc = vk_struct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
   alloc.descriptorPool = p->pool_;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &p->set_layout_;
-  r = vkAllocateDescriptorSets(d, &alloc, &p->set_);
+  const std::vector<VkDescriptorSetLayout> layouts(n_sets, p->set_layout_);
+  p->sets_.assign(n_sets, VK_NULL_HANDLE);
+  alloc.descriptorSetCount = n_sets;
+  alloc.pSetLayouts = layouts.data();
+  r = vkAllocateDescriptorSets(d, &alloc, p->sets_.data());
   if (r != VK_SUCCESS) return Status::Error(vk_error("vkAllocateDescriptorSets", r));
   *out = std::move(p);
   return Status::Ok();
 }
 
-void ComputePipeline::bind(std::span<const BufferRange> buffers) {
+void ComputePipeline::bind(std::span<const BufferRange> buffers, uint32_t set) {
   std::vector<VkDescriptorBufferInfo> infos(n_buffers_);
   std::vector<VkWriteDescriptorSet> writes(n_buffers_);
   const VkDeviceSize range = device_->limits().maxStorageBufferRange;
   for (uint32_t i = 0; i < n_buffers_; ++i) {
     infos[i] = {buffers[i].buffer, 0, std::min(range, buffers[i].bytes)};
     writes[i] = vk_struct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
-    writes[i].dstSet = set_;
+    writes[i].dstSet = sets_.at(set);
     writes[i].dstBinding = i;
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -105,9 +108,11 @@ void ComputePipeline::bind(std::span<const BufferRange> buffers) {
   vkUpdateDescriptorSets(device_->handle(), n_buffers_, writes.data(), 0, nullptr);
 }
 
-void ComputePipeline::record(VkCommandBuffer cmd, const void* push, uint32_t groups) const {
+void ComputePipeline::record(VkCommandBuffer cmd, const void* push, uint32_t groups,
+                             uint32_t set) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &sets_.at(set), 0,
+                          nullptr);
   if (push_bytes_) vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes_, push);
   const uint32_t max_x = std::max(1u, device_->limits().maxComputeWorkGroupCount[0]);
   const uint32_t gx = std::min(groups, max_x);

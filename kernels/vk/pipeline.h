@@ -1,5 +1,6 @@
-// A compute pipeline built from embedded SPIR-V (shaders::spirv), with one descriptor set
-// of storage buffers, a push-constant block and specialization constants.
+// A compute pipeline built from embedded SPIR-V (shaders::spirv), with descriptor sets of
+// storage buffers (one per batch that may be in flight), a push-constant block and
+// specialization constants.
 #pragma once
 #include <memory>
 #include <span>
@@ -25,17 +26,17 @@ class ComputePipeline {
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
   // `specialization[i]` is the uint value of constant_id i. Bindings 0..n_buffers-1 are
-  // storage buffers.
+  // storage buffers. `n_sets` descriptor sets, so that each batch in flight has its own.
   static Status create(std::shared_ptr<Device> device, const std::string& shader,
                        uint32_t n_buffers, uint32_t push_bytes,
                        std::span<const uint32_t> specialization,
-                       std::unique_ptr<ComputePipeline>* out);
-  // Points binding i at buffers[i] (capped at maxStorageBufferRange). Only between
-  // submissions: the descriptor set is not in use then.
-  void bind(std::span<const BufferRange> buffers);
+                       std::unique_ptr<ComputePipeline>* out, uint32_t n_sets = 1);
+  // Points binding i of descriptor set `set` at buffers[i] (capped at
+  // maxStorageBufferRange). Only while no submitted command buffer uses that set.
+  void bind(std::span<const BufferRange> buffers, uint32_t set = 0);
   // Records bind + push + dispatch of `groups` workgroups, folded into a 2D grid when
   // they exceed the x limit; shaders flatten gl_WorkGroupID and skip the overhang.
-  void record(VkCommandBuffer cmd, const void* push, uint32_t groups) const;
+  void record(VkCommandBuffer cmd, const void* push, uint32_t groups, uint32_t set = 0) const;
 
  private:
   ComputePipeline() = default;
@@ -47,7 +48,7 @@ class ComputePipeline {
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  std::vector<VkDescriptorSet> sets_;
 };
 
 }  // namespace gazeflow::vk

@@ -7,6 +7,8 @@ namespace gazeflow::vk {
 Sequence::~Sequence() {
   if (!device_) return;
   VkDevice d = device_->handle();
+  // A pool must not be freed while the device may still execute its command buffer.
+  if (pending_) vkWaitForFences(d, 1, &fence_, VK_TRUE, UINT64_MAX);
   if (fence_) vkDestroyFence(d, fence_, nullptr);
   if (pool_) vkDestroyCommandPool(d, pool_, nullptr);  // frees cmd_
 }
@@ -43,10 +45,23 @@ Status Sequence::begin() {
   return Status::Ok();
 }
 
-Status Sequence::submit_and_wait() {
+Status Sequence::submit() {
   VkResult r = vkEndCommandBuffer(cmd_);
   if (r != VK_SUCCESS) return Status::Error(vk_error("vkEndCommandBuffer", r));
-  return device_->submit_and_wait(cmd_, fence_);
+  Status s = device_->submit(cmd_, fence_);
+  if (s.ok()) pending_ = true;
+  return s;
+}
+
+Status Sequence::wait() {
+  if (!pending_) return Status::Ok();
+  pending_ = false;
+  return device_->wait(fence_);
+}
+
+Status Sequence::submit_and_wait() {
+  Status s = submit();
+  return s.ok() ? wait() : s;
 }
 
 void Sequence::barrier(VkPipelineStageFlags src_stage, VkAccessFlags src_access,

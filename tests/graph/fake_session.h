@@ -1,11 +1,13 @@
 // Test doubles for the session graph: synthetic stereo frames, in-memory and failing frame
-// sources, a stateful fake tracker driving the real CPU NCC kernel, and a counting kernel.
+// sources, a stateful fake tracker driving the real CPU NCC kernel, a counting kernel and an
+// asynchronous one.
 #pragma once
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -220,6 +222,73 @@ class CountingKernel final : public NccKernel {
   NccKernel& inner_;
   int sleep_us_;
   std::atomic<bool> in_run_{false};
+};
+
+// A device stand-in: submit() keeps the batch, collect() "runs" it (sleeping `device_us`
+// first) with the inner kernel. Records the threads that submitted (graph tasks) and that
+// collected, the most batches in flight at once, and breaches of max_in_flight().
+class AsyncKernel final : public NccKernel {
+ public:
+  AsyncKernel(NccKernel& inner, int max_in_flight, int device_us)
+      : inner_(inner), max_(max_in_flight), device_us_(device_us) {}
+  const char* name() const override { return "async_fake"; }
+  Status add_texture(const NccTexture& t, int* id) override { return inner_.add_texture(t, id); }
+  Status update_texture(int id, const cv::Mat& p) override { return inner_.update_texture(id, p); }
+  Status remove_texture(int id) override { return inner_.remove_texture(id); }
+  Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+             std::span<NccResult> results, const NccRunOptions& options = {},
+             NccMaps* maps = nullptr) override {
+    return inner_.run(images, jobs, results, options, maps);
+  }
+  int max_in_flight() const override { return max_; }
+  Status submit(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
+                std::span<NccResult> results, const NccRunOptions&, NccMaps*,
+                NccTicket* ticket) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    submit_threads.insert(std::this_thread::get_id());
+    if (static_cast<int>(pending_.size()) >= max_) {
+      ++breaches;
+      return Status::Error("async fake: too many batches in flight");
+    }
+    // The textures as submitted: the inner CPU kernel would see later updates, so the
+    // fake runs each batch now and returns its results only on collect (as a device would).
+    Batch b;
+    b.results = results;
+    b.out.assign(jobs.size(), NccResult{});
+    b.status = inner_.run(std::vector<cv::Mat>(images.begin(), images.end()), jobs, b.out);
+    ticket->slot = next_slot_++;
+    pending_.emplace_back(ticket->slot, std::move(b));
+    max_seen = std::max(max_seen.load(), static_cast<int>(pending_.size()));
+    return Status::Ok();
+  }
+  Status collect(NccTicket* ticket) override {
+    std::this_thread::sleep_for(std::chrono::microseconds(device_us_));
+    std::lock_guard<std::mutex> lock(mutex_);
+    collect_threads.insert(std::this_thread::get_id());
+    for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+      if (it->first != ticket->slot) continue;
+      std::copy(it->second.out.begin(), it->second.out.end(), it->second.results.begin());
+      const Status s = it->second.status;
+      pending_.erase(it);
+      ticket->slot = -1;
+      return s;
+    }
+    return Status::Error("async fake: unknown ticket");
+  }
+  std::atomic<int> max_seen{0}, breaches{0};
+  std::set<std::thread::id> submit_threads, collect_threads;  // read after the run
+
+ private:
+  struct Batch {
+    std::span<NccResult> results;
+    std::vector<NccResult> out;
+    Status status;
+  };
+  NccKernel& inner_;
+  int max_, device_us_;
+  std::mutex mutex_;
+  int next_slot_ = 0;
+  std::vector<std::pair<int, Batch>> pending_;
 };
 
 }  // namespace gazeflow::testing

@@ -12,6 +12,7 @@
 namespace gazeflow {
 namespace {
 
+using testing::AsyncKernel;
 using testing::CountingKernel;
 using testing::FakeProcessor;
 using testing::MemorySource;
@@ -207,6 +208,54 @@ TEST(SessionGraph, SessionsShareDispatchesAndMatchTheirSoloRuns) {
     EXPECT_EQ(alone.stats.dispatches, 24);  // one session: one request per dispatch
     expect_same(together.sessions[i].results, alone.sessions[0].results,
                 "session " + std::to_string(i));
+  }
+}
+
+// With a kernel that has batches in flight (Vulkan), the graph submits the next batch while
+// earlier ones are out, never more than max_in_flight, waits for them on its completion
+// thread rather than on a TBB worker, and the results are those of the synchronous path.
+TEST(SessionGraph, AsyncKernelOverlapsBatchesOffTheWorkers) {
+  const std::vector<SessionSetup> setups{setup(21, 24), setup(22, 24), setup(23, 24, 11), setup(24, 24)};
+  const GraphRun sync = run_graph(setups, {});
+  auto cpu = make_ncc_kernel_cpu();
+  AsyncKernel kernel(*cpu, 3, 2000);
+  std::vector<std::unique_ptr<MemorySource>> sources;
+  std::vector<std::unique_ptr<FakeProcessor>> processors;
+  std::vector<SessionRun> runs(setups.size());
+  BatchStats stats;
+  {
+    SessionGraph graph(kernel, {});
+    for (size_t i = 0; i < setups.size(); ++i) {
+      sources.push_back(std::make_unique<MemorySource>(setups[i].seed, setups[i].frames, setups[i].fail_at));
+      processors.push_back(std::make_unique<FakeProcessor>(setups[i].processor));
+      SessionRun* run = &runs[i];
+      graph.add_session(spec_of(
+          sources.back().get(), processors.back().get(),
+          [run](const FrameResult& r) {
+            run->results.push_back(r);
+            return Status::Ok();
+          },
+          [run](const Status& s) { run->end = s; }));
+    }
+    const Status s = graph.run();
+    ASSERT_TRUE(s.ok()) << s.message();
+    stats = graph.batch_stats();
+  }
+  // Every wait on the device happened on one thread that never ran a graph task (the
+  // kernel node's submits run on the TBB workers and the thread in graph.run()).
+  EXPECT_EQ(kernel.collect_threads.size(), 1u);
+  for (const auto& t : kernel.collect_threads)
+    EXPECT_EQ(kernel.submit_threads.count(t), 0u) << "a graph thread waited for the device";
+  EXPECT_EQ(kernel.breaches, 0);
+  EXPECT_LE(kernel.max_seen, 3);
+  EXPECT_GE(kernel.max_seen, 2) << "no batch was submitted while another was out";
+  EXPECT_GT(stats.dispatches, 0);
+  for (size_t i = 0; i < setups.size(); ++i) {
+    EXPECT_EQ(runs[i].end.ok(), sync.sessions[i].end.ok()) << "session " << i;
+    EXPECT_EQ(runs[i].end.message(), sync.sessions[i].end.message());
+    EXPECT_EQ(processors[i]->violations, 0);
+    expect_same(runs[i].results, sync.sessions[i].results, "session " + std::to_string(i));
+    processors[i]->release(*cpu);
   }
 }
 

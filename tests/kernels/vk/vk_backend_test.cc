@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -240,6 +241,71 @@ TEST_F(VulkanBackend, AtlasIsUploadedOnlyWhenItChanged) {
   run();
   EXPECT_EQ(ncc_->atlas_uploads(), 3);
   EXPECT_EQ(r[0].peak, cv::Point(50, 50));
+}
+
+// Batches in flight (NccKernel::submit/collect) each keep the textures they were submitted
+// with, match one-at-a-time runs exactly whatever order they are collected in and on
+// whichever thread, need their images only until submit() returns, and a batch beyond
+// max_in_flight() is refused.
+TEST_F(VulkanBackend, BatchesInFlightKeepTheirTexturesAndMatchSoloRuns) {
+  const cv::Mat img = random_image(200, 160, 7);
+  const cv::Mat pa = img(cv::Rect(30, 30, 41, 41)).clone(), pb = img(cv::Rect(120, 90, 41, 41)).clone();
+  int id = -1;
+  ASSERT_TRUE(ncc_->add_texture({pa, {21, 41}}, &id).ok());
+  const std::vector<NccJob> jobs = {{0, id, cv::Rect(25, 25, 60, 60)}, {0, id, cv::Rect(110, 80, 40, 40)}};
+  // Solo references with each patch.
+  std::vector<NccResult> ref_a(2), ref_b(2);
+  ASSERT_TRUE(ncc_->run(std::span<const cv::Mat>(&img, 1), jobs, ref_a).ok());
+  ASSERT_TRUE(ncc_->update_texture(id, pb).ok());
+  ASSERT_TRUE(ncc_->run(std::span<const cv::Mat>(&img, 1), jobs, ref_b).ok());
+  ASSERT_NE(ref_a[0].peak, ref_b[0].peak);
+
+  ASSERT_EQ(ncc_->max_in_flight(), NccKernelVk::kInFlight);
+  const cv::Mat patches[] = {pa, pb, pa};
+  std::vector<std::vector<NccResult>> out(NccKernelVk::kInFlight, std::vector<NccResult>(2));
+  std::vector<NccTicket> tickets(NccKernelVk::kInFlight);
+  for (int k = 0; k < NccKernelVk::kInFlight; ++k) {
+    ASSERT_TRUE(ncc_->update_texture(id, patches[k % 3]).ok());
+    cv::Mat copy = img.clone();  // released right after submit
+    Status s = ncc_->submit(std::span<const cv::Mat>(&copy, 1), jobs, out[k], {}, nullptr, &tickets[k]);
+    ASSERT_TRUE(s.ok()) << s.message();
+    ASSERT_GE(tickets[k].slot, 0);
+  }
+  std::vector<NccResult> extra(2);
+  NccTicket refused;
+  const Status full = ncc_->submit(std::span<const cv::Mat>(&img, 1), jobs, extra, {}, nullptr, &refused);
+  EXPECT_FALSE(full.ok());
+  EXPECT_NE(full.message().find("in flight"), std::string::npos) << full.message();
+
+  // The middle batch is collected on another thread while this one changes the texture
+  // again and, once the first batch is collected, submits into its slot.
+  Status middle;
+  std::thread collector([&] { middle = ncc_->collect(&tickets[1]); });
+  ASSERT_TRUE(ncc_->collect(&tickets[0]).ok());
+  ASSERT_TRUE(ncc_->update_texture(id, pb).ok());
+  std::vector<NccResult> fourth(2);
+  NccTicket t4;
+  ASSERT_TRUE(ncc_->submit(std::span<const cv::Mat>(&img, 1), jobs, fourth, {}, nullptr, &t4).ok());
+  collector.join();
+  ASSERT_TRUE(middle.ok()) << middle.message();
+  ASSERT_TRUE(ncc_->collect(&t4).ok());
+  ASSERT_TRUE(ncc_->collect(&tickets[2]).ok());
+  EXPECT_EQ(tickets[2].slot, -1);  // spent
+
+  const std::vector<NccResult>* expected[] = {&ref_a, &ref_b, &ref_a};
+  for (int k = 0; k < NccKernelVk::kInFlight; ++k)
+    for (size_t j = 0; j < jobs.size(); ++j) {
+      const std::string what = "batch " + std::to_string(k) + " job " + std::to_string(j);
+      EXPECT_TRUE(out[k][j].valid) << what;
+      EXPECT_EQ(out[k][j].peak, (*expected[k])[j].peak) << what;
+      EXPECT_EQ(out[k][j].subpixel, (*expected[k])[j].subpixel) << what;
+      EXPECT_EQ(out[k][j].score, (*expected[k])[j].score) << what;
+      EXPECT_EQ(out[k][j].peak_ratio, (*expected[k])[j].peak_ratio) << what;
+    }
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    EXPECT_EQ(fourth[j].peak, ref_b[j].peak) << "fourth batch job " << j;
+    EXPECT_EQ(fourth[j].score, ref_b[j].score) << "fourth batch job " << j;
+  }
 }
 
 void expect_same_peak(const NccPeak& a, const NccPeak& b, int n_sizes, const std::string& what) {
