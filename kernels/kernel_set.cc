@@ -100,7 +100,7 @@ Status make_kernel_set(const KernelSetOptions& options, KernelSet* out) {
     if (!devices[i].software || options.probe_software) pick = static_cast<int>(i);
   if (pick < 0) {
     make_cpu(out, "auto: only software Vulkan (" + devices.front().name +
-                      "), not probed: it runs the tracking batch ~100x slower than the CPU path");
+                      "), not probed: it runs the tracking batch ~36x slower than the CPU path");
     return Status::Ok();
   }
   const vk::DeviceInfo& dev = devices[pick];

@@ -1,13 +1,14 @@
 // Multisize ZNCC (thesis §4.1.2, eq. 4.7): each invocation scores a strip of kStrip adjacent
 // candidate centres of one job at every concentric size, in one pass over the largest patch.
 //
-// Per patch row the strip keeps the kStrip image pixels under the current template column
-// in registers and slides them one column at a time: each template pixel (the same for the
-// whole workgroup) is loaded once and multiplied into kStrip candidates, and each image pixel
-// is loaded once per row instead of once per candidate. Only sum I*T runs per pixel; sum I
-// and sum I^2 come from running prefix sums, read at the ends of each ring segment. The rings
-// of the sizes (the s_k square minus the s_{k-1} square) cut a row into at most 2K-1 column
-// segments whose bounds are the same for every invocation, so no per-pixel branch remains.
+// The sizes' rings (the s_k square minus the s_{k-1} square) are summed one after the
+// other; a ring cuts each of its rows into one or two column segments whose bounds are the
+// same for every invocation, so no per-pixel branch remains. Along a segment the strip keeps
+// the kStrip image pixels under the current template column in registers and slides them
+// one column at a time: each template pixel (the same for the whole workgroup) is loaded
+// once and multiplied into kStrip candidates, and each image pixel is loaded once. Only
+// sum I*T runs per pixel; sum I and sum I^2 come from running prefix sums, read at the
+// segment's ends.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
@@ -35,25 +36,24 @@ layout(std430, binding = 4) writeonly buffer Maps { float maps[]; };
 
 layout(push_constant) uniform Push { uint n_tiles; } pc;
 
-// Per ring k and candidate j: sum I*T, sum I, sum I^2 (exact: 255^2 * 255^2 < 2^32).
-uint it0[kStrip], it1[kStrip], it2[kStrip], it3[kStrip];
-uint si0[kStrip], si1[kStrip], si2[kStrip], si3[kStrip];
-uint sii0[kStrip], sii1[kStrip], sii2[kStrip], sii3[kStrip];
+// Per candidate j, over the ring being summed: sum I*T, sum I, sum I^2 (exact: 255^2 * 255^2
+// < 2^32). One ring at a time, so that these are all the per-lane state of the hot loop:
+// llvmpipe keeps each in a vector register, and 4 rings of them spilled (docs/backends.md).
+uint it[kStrip], si[kStrip], sii[kStrip];
 uint w[kStrip];        // pixels of the current row under column c, for candidates 0..kStrip-1
-uint run_i, run_ii;    // sum I and sum I^2 of the row's pixels left of the window
+uint run_i, run_ii;    // sum I and sum I^2 of the segment's pixels left of the window
 uint row, trow;        // first byte of the current image row and template row
 uint word;             // the image word holding the next pixel to enter the window
 
 // The template pixel of column c times the strip's pixels.
-#define GF_MAC(k, c)                                   \
-  {                                                    \
-    const uint T = GF_BYTE(atlas, trow + (c));         \
-    for (uint j = 0u; j < kStrip; ++j) it##k[j] += w[j] * T; \
+#define GF_MAC(c)                                             \
+  {                                                           \
+    const uint T = GF_BYTE(atlas, trow + (c));                \
+    for (uint j = 0u; j < kStrip; ++j) it[j] += w[j] * T;     \
   }
 
 // Slides the window one column right, past column c. The entering pixel comes from `word`,
-// reloaded every fourth column: rows are word-aligned and strips start 8 pixels apart, so the
-// reload falls on the same columns for the whole workgroup.
+// reloaded whenever it crosses into the next word.
 #define GF_ADVANCE(c)                                          \
   {                                                            \
     run_i += w[0];                                             \
@@ -64,40 +64,34 @@ uint word;             // the image word holding the next pixel to enter the win
     w[kStrip - 1u] = (word >> ((at & 3u) * 8u)) & 0xFFu;       \
   }
 
-// Columns [c0, c1] of the row, all in ring k: candidate j's sum over them is the difference
-// of the row's prefix sums at c1 + j + 1 and c0 + j.
-#define GF_SEGMENT(k, c0, c1)                             \
-  {                                                       \
-    uint p = run_i, p2 = run_ii;                          \
-    for (uint j = 0u; j < kStrip; ++j) {                  \
-      si##k[j] -= p;                                      \
-      sii##k[j] -= p2;                                    \
-      p += w[j];                                          \
-      p2 += w[j] * w[j];                                  \
-    }                                                     \
-    for (uint c = (c0); c < (c1); ++c) {                  \
-      GF_MAC(k, c)                                        \
-      GF_ADVANCE(c)                                       \
-    }                                                     \
-    GF_MAC(k, (c1))                                       \
-    p = run_i;                                            \
-    p2 = run_ii;                                          \
-    for (uint j = 0u; j < kStrip; ++j) {                  \
-      p += w[j];                                          \
-      p2 += w[j] * w[j];                                  \
-      si##k[j] += p;                                      \
-      sii##k[j] += p2;                                    \
-    }                                                     \
-    GF_ADVANCE((c1))                                      \
+// Columns [c0, c1] of the current row, all in the ring being summed: candidate j's sums of
+// I and I^2 over them are the difference of the segment's prefix sums at c1 + j + 1 and j.
+void segment(uint c0, uint c1) {
+  for (uint j = 0u; j < kStrip; ++j) w[j] = GF_BYTE(images, row + c0 + j);
+  word = images[(row + c0 + kStrip) >> 2u];
+  run_i = 0u;
+  run_ii = 0u;
+  uint p = 0u, p2 = 0u;
+  for (uint j = 0u; j < kStrip; ++j) {
+    si[j] -= p;
+    sii[j] -= p2;
+    p += w[j];
+    p2 += w[j] * w[j];
   }
-
-// The left and right parts of ring k (> the row's innermost ring), and the whole row of it.
-#define GF_LEFT(k) \
-  if (k0 < (k) && (k) < K) GF_SEGMENT(k, uint(hs - h[k]), uint(hs - h[(k) - 1] - 1))
-#define GF_RIGHT(k) \
-  if (k0 < (k) && (k) < K) GF_SEGMENT(k, uint(hs + h[(k) - 1] + 1), uint(hs + h[k]))
-#define GF_CENTRE(k) \
-  if (k0 == (k)) GF_SEGMENT(k, uint(hs - h[k]), uint(hs + h[k]))
+  for (uint c = c0; c < c1; ++c) {
+    GF_MAC(c)
+    GF_ADVANCE(c)
+  }
+  GF_MAC(c1)
+  p = run_i;
+  p2 = run_ii;
+  for (uint j = 0u; j < kStrip; ++j) {
+    p += w[j];
+    p2 += w[j] * w[j];
+    si[j] += p;
+    sii[j] += p2;
+  }
+}
 
 void main() {
   const uint tile = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x;
@@ -114,67 +108,58 @@ void main() {
   const uint S = job.shape.x;
   const uint K = job.shape.y;
   const int hs = int(S / 2u);
-  int h[4];
-  for (uint k = 0u; k < 4u; ++k) h[k] = int(job.sizes[k] / 2u);
   const uint pitch = job.image.y;
   // Top-left pixel of the largest patch of the strip's first candidate.
   const uint origin = job.image.x + uint(job.window.y + cy - hs) * pitch +
                       uint(job.window.x + cx0 - hs);
-
-  for (uint j = 0u; j < kStrip; ++j) {
-    it0[j] = 0u; it1[j] = 0u; it2[j] = 0u; it3[j] = 0u;
-    si0[j] = 0u; si1[j] = 0u; si2[j] = 0u; si3[j] = 0u;
-    sii0[j] = 0u; sii1[j] = 0u; sii2[j] = 0u; sii3[j] = 0u;
-  }
-  for (uint r = 0u; r < S; ++r) {
-    row = origin + r * pitch;
-    trow = job.image.w + r * S;
-    run_i = 0u;
-    run_ii = 0u;
-    for (uint j = 0u; j < kStrip; ++j) w[j] = GF_BYTE(images, row + j);
-    word = images[(row + kStrip) >> 2u];
-    // The innermost ring whose square holds this row; left to right, the row crosses the
-    // outer rings' left parts, that ring whole, and the outer rings' right parts.
-    const int a = abs(int(r) - hs);
-    const uint k0 = a <= h[0] ? 0u : a <= h[1] ? 1u : a <= h[2] ? 2u : 3u;
-    GF_LEFT(3)
-    GF_LEFT(2)
-    GF_LEFT(1)
-    GF_CENTRE(0)
-    GF_CENTRE(1)
-    GF_CENTRE(2)
-    GF_CENTRE(3)
-    GF_RIGHT(1)
-    GF_RIGHT(2)
-    GF_RIGHT(3)
-  }
-
-  // Rings -> squares, then the zero-mean template form (eq. 4.7 per size):
-  // r_k = (n sum IT - sum I sum T) / sqrt((n sum I^2 - (sum I)^2) (n sum T^2 - (sum T)^2)).
   const uint plane = uint(job.window.z * job.window.w);
+  const uint at0 = job.shape.z + uint(cy * job.window.z + cx0);
+
+  // Square sums so far (rings 0..k) and the combined score, per candidate.
+  uint qit[kStrip], qi[kStrip], qii[kStrip];
+  float combined[kStrip];
   for (uint j = 0u; j < kStrip; ++j) {
-    if (cx0 + int(j) >= job.window.z) break;
-    const uint at = job.shape.z + uint(cy * job.window.z + cx0) + j;
-    const uint rit[4] = uint[4](it0[j], it1[j], it2[j], it3[j]);
-    const uint ri[4] = uint[4](si0[j], si1[j], si2[j], si3[j]);
-    const uint rii[4] = uint[4](sii0[j], sii1[j], sii2[j], sii3[j]);
-    uint sit = 0u, si = 0u, sii = 0u;
-    float combined = 0.0;
-    for (uint k = 0u; k < K; ++k) {
-      sit += rit[k];
-      si += ri[k];
-      sii += rii[k];
-      const uint n = job.sizes[k] * job.sizes[k];
-      const float num = gf_diff64(gf_mul64(n, sit), gf_mul64(si, job.sum_t[k]));
-      const float var_i = gf_diff64(gf_mul64(n, sii), gf_mul64(si, si));
-      const float var_t = job.var_t[k];
+    qit[j] = 0u; qi[j] = 0u; qii[j] = 0u;
+    combined[j] = 0.0;
+  }
+  int inner = -1;  // half side of the previous square (-1: none)
+  for (uint k = 0u; k < K; ++k) {
+    const int hk = int(job.sizes[k] / 2u);
+    for (uint j = 0u; j < kStrip; ++j) {
+      it[j] = 0u; si[j] = 0u; sii[j] = 0u;
+    }
+    // Ring k: the rows of the s_k square; on those crossing the s_{k-1} square only its
+    // left and right parts.
+    for (int r = hs - hk; r <= hs + hk; ++r) {
+      row = origin + uint(r) * pitch;
+      trow = job.image.w + uint(r) * S;
+      if (abs(r - hs) <= inner) {
+        segment(uint(hs - hk), uint(hs - inner - 1));
+        segment(uint(hs + inner + 1), uint(hs + hk));
+      } else {
+        segment(uint(hs - hk), uint(hs + hk));
+      }
+    }
+    inner = hk;
+    // Ring -> square, then the zero-mean template form (eq. 4.7 per size):
+    // r_k = (n sum IT - sum I sum T) / sqrt((n sum I^2 - (sum I)^2) (n sum T^2 - (sum T)^2)).
+    const uint n = job.sizes[k] * job.sizes[k];
+    const float var_t = job.var_t[k];
+    for (uint j = 0u; j < kStrip; ++j) {
+      qit[j] += it[j];
+      qi[j] += si[j];
+      qii[j] += sii[j];
+      if (cx0 + int(j) >= job.window.z) continue;
+      const float num = gf_diff64(gf_mul64(n, qit[j]), gf_mul64(qi[j], job.sum_t[k]));
+      const float var_i = gf_diff64(gf_mul64(n, qii[j]), gf_mul64(qi[j], qi[j]));
       // A flat patch or image square (sum of squared deviations < 1e-3) scores 0.
       float score = 0.0;
       if (var_i >= 1e-3 * float(n) && var_t >= 1e-3 * float(n))
         score = clamp(num / (sqrt(var_i) * sqrt(var_t)), -1.0, 1.0);
-      maps[at + (k + 1u) * plane] = score;
-      combined += score;
+      maps[at0 + j + (k + 1u) * plane] = score;
+      combined[j] += score;
     }
-    maps[at] = combined;
   }
+  for (uint j = 0u; j < kStrip; ++j)
+    if (cx0 + int(j) < job.window.z) maps[at0 + j] = combined[j];
 }

@@ -17,8 +17,14 @@ namespace {
 
 // Invocations per workgroup and adjacent candidates per invocation (spec constants 0-1 of
 // ncc_multisize.comp). A tile is one job's rows [y0, y0 + kGroup / gx) of strips; gx strips
-// of kStrip candidates cover the window's width (33 -> 5 strips, 12 rows; 256 -> 32, 2 rows).
-constexpr uint32_t kGroup = 64, kStrip = 8;
+// of `strip` candidates cover the window's width. Two variants of the shader: strips of 16
+// for batches of narrow windows (tracking, 33 wide: 3 strips x 21 rows) and of 32 for wide
+// ones (stereo bands, 256 wide: 8 strips x 8 rows). Measured on lavapipe, one run: tracking
+// 815 ms with 16 against 885 with 32, stereo 1580 ms with 16 against 1100 with 32; strips of
+// 8 took 1015 / 2440 ms and of 4 1480 / 4260 (docs/backends.md).
+constexpr uint32_t kGroup = 64, kNarrowStrip = 16, kWideStrip = 32;
+// A batch whose windows average at least this width runs the wide variant.
+constexpr uint64_t kWideWindow = 64;
 // Invocations of a peak workgroup (one per job; spec constant 0 of ncc_peaks.comp).
 constexpr uint32_t kPeakGroup = 64;
 // Integer sums stay exact up to this patch side (255^2 * 255^2 < 2^32).
@@ -42,9 +48,12 @@ Status NccKernelVk::create(std::shared_ptr<Device> device, std::unique_ptr<NccKe
   auto k = std::unique_ptr<NccKernelVk>(new NccKernelVk(device));
   // No shared memory: the patch side is bounded only by exact integer sums.
   k->max_patch_ = static_cast<int>(kPatchCap);
-  const uint32_t spec[] = {kGroup, kStrip};
-  Status s = ComputePipeline::create(device, "ncc_multisize", 5, sizeof(uint32_t), spec,
+  const uint32_t narrow[] = {kGroup, kNarrowStrip}, wide[] = {kGroup, kWideStrip};
+  Status s = ComputePipeline::create(device, "ncc_multisize", 5, sizeof(uint32_t), narrow,
                                      &k->pipeline_, kInFlight);
+  if (s.ok())
+    s = ComputePipeline::create(device, "ncc_multisize", 5, sizeof(uint32_t), wide,
+                                &k->wide_pipeline_, kInFlight);
   if (!s.ok()) return s;
   const uint32_t peak_spec[] = {kPeakGroup, static_cast<uint32_t>(kNccSizePeakRadius)};
   s = ComputePipeline::create(device, "ncc_peaks", 3, sizeof(uint32_t), peak_spec, &k->peaks_,
@@ -216,6 +225,18 @@ Status NccKernelVk::submit(std::span<const cv::Mat> images, std::span<const NccJ
   std::vector<std::array<uint32_t, 4>> tiles;
   std::vector<bool> used(images.size(), false);
   uint64_t out_floats = 0;
+  // The variant: from the mean width of the windows, clipped as below.
+  uint64_t width_sum = 0, n_windows = 0;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const NccAtlasEntry& e = *atlas_.find(jobs[i].texture);
+    const cv::Rect w = clip_ncc_window(jobs[i].window, images[jobs[i].image].size(), e.side / 2);
+    if (w.empty()) continue;
+    width_sum += static_cast<uint64_t>(w.width);
+    ++n_windows;
+  }
+  const bool wide = n_windows > 0 && width_sum >= kWideWindow * n_windows;
+  const uint32_t strip = wide ? kWideStrip : kNarrowStrip;
+  ComputePipeline& scorer = wide ? *wide_pipeline_ : *pipeline_;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const NccJob& job = jobs[i];
     const NccAtlasEntry& e = *atlas_.find(job.texture);
@@ -245,10 +266,10 @@ Status NccKernelVk::submit(std::span<const cv::Mat> images, std::span<const NccJ
       g.var_t[k] = t.var_t[k];
     }
     const uint32_t index = static_cast<uint32_t>(gpu.size());
-    const uint32_t gx = std::min<uint32_t>((r.window.width + kStrip - 1) / kStrip, kGroup);
+    const uint32_t gx = std::min<uint32_t>((r.window.width + strip - 1) / strip, kGroup);
     const uint32_t rows = kGroup / gx;
     for (uint32_t y = 0; y < uint32_t(r.window.height); y += rows)
-      for (uint32_t x = 0; x < uint32_t(r.window.width); x += gx * kStrip)
+      for (uint32_t x = 0; x < uint32_t(r.window.width); x += gx * strip)
         tiles.push_back({index, x, y, gx});
     out_floats += uint64_t(1 + K) * r.window.area();
     used[job.image] = true;
@@ -295,7 +316,7 @@ Status NccKernelVk::submit(std::span<const cv::Mat> images, std::span<const NccJ
                                 {b.jobs.device_buffer(), b.jobs.capacity()},
                                 {b.tiles.device_buffer(), b.tiles.capacity()},
                                 {b.maps.device_buffer(), b.maps.capacity()}};
-  pipeline_->bind(ranges, static_cast<uint32_t>(slot));
+  scorer.bind(ranges, static_cast<uint32_t>(slot));
   const BufferRange peak_ranges[] = {{b.jobs.device_buffer(), b.jobs.capacity()},
                                      {b.maps.device_buffer(), b.maps.capacity()},
                                      {b.records.device_buffer(), b.records.capacity()}};
@@ -307,7 +328,7 @@ Status NccKernelVk::submit(std::span<const cv::Mat> images, std::span<const NccJ
     b.sequence->barrier(VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
   const uint32_t n_tiles = static_cast<uint32_t>(tiles.size());
-  pipeline_->record(cmd, &n_tiles, n_tiles, static_cast<uint32_t>(slot));
+  scorer.record(cmd, &n_tiles, n_tiles, static_cast<uint32_t>(slot));
   b.sequence->barrier(VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
   const uint32_t n_jobs = static_cast<uint32_t>(gpu.size());

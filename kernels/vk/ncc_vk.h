@@ -91,7 +91,7 @@ class NccKernelVk final : public NccKernel {
   Status sync_atlas(Batch& b, VkCommandBuffer cmd, uint64_t* bytes);
 
   std::shared_ptr<Device> device_;
-  std::unique_ptr<ComputePipeline> pipeline_, peaks_;
+  std::unique_ptr<ComputePipeline> pipeline_, wide_pipeline_, peaks_;  // narrow, wide strips
   int max_patch_ = 0;
 
   NccAtlas atlas_;                   // validation and ids, shared with the CPU backend
