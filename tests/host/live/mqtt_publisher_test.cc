@@ -1,0 +1,286 @@
+// MqttPublisher against a real Mosquitto broker on a loopback port: order and retained status,
+// a refused password named in the error, no QoS 1 message lost across a broker restart, and
+// a bounded queue while no broker is there.
+#include "host/live/mqtt_publisher.h"
+
+#include <gtest/gtest.h>
+#include <mosquitto.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "tests/host/live/mosquitto_broker.h"
+
+namespace gazeflow {
+namespace {
+
+using testing::MosquittoBroker;
+
+constexpr const char* kUser = "rig1";
+constexpr const char* kPassword = "s3cret:with-colon";
+
+std::vector<std::pair<std::string, std::string>> one_user() { return {{kUser, kPassword}}; }
+
+struct Received {
+  std::string topic, payload;
+  bool retain = false;
+};
+
+// A subscriber to "gazeflow/#" at QoS 1. With a client id, its session is durable (the
+// broker keeps its subscription and queues for it across a restart).
+class Subscriber {
+ public:
+  Subscriber(int port, const std::string& id = "", const char* user = kUser, const char* password = kPassword) {
+    mosquitto_lib_init();
+    mosq_ = mosquitto_new(id.empty() ? nullptr : id.c_str(), id.empty(), this);
+    mosquitto_username_pw_set(mosq_, user, password);
+    mosquitto_connect_callback_set(mosq_, [](mosquitto* m, void*, int rc) {
+      if (rc == 0) mosquitto_subscribe(m, nullptr, "gazeflow/#", 1);
+    });
+    mosquitto_subscribe_callback_set(mosq_, [](mosquitto*, void* obj, int, int, const int*) {
+      auto* self = static_cast<Subscriber*>(obj);
+      std::lock_guard<std::mutex> lock(self->mutex_);
+      self->subscribed_ = true;
+      self->cv_.notify_all();
+    });
+    mosquitto_message_callback_set(mosq_, [](mosquitto*, void* obj, const mosquitto_message* m) {
+      auto* self = static_cast<Subscriber*>(obj);
+      std::lock_guard<std::mutex> lock(self->mutex_);
+      self->messages_.push_back({m->topic, std::string(static_cast<const char*>(m->payload), m->payloadlen),
+                                 m->retain});
+      self->cv_.notify_all();
+    });
+    mosquitto_reconnect_delay_set(mosq_, 1, 1, false);
+    mosquitto_connect_async(mosq_, "127.0.0.1", port, 10);
+    mosquitto_loop_start(mosq_);
+  }
+  ~Subscriber() {
+    mosquitto_disconnect(mosq_);
+    mosquitto_loop_stop(mosq_, false);
+    mosquitto_destroy(mosq_);
+  }
+  bool wait_subscribed(double s = 10) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(s), [&] { return subscribed_; });
+  }
+  // Waits until `pred(messages)` holds; returns a copy of the messages either way.
+  template <class P>
+  std::vector<Received> wait_for(P pred, double s = 15) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::duration<double>(s), [&] { return pred(messages_); });
+    return messages_;
+  }
+
+ private:
+  mosquitto* mosq_ = nullptr;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool subscribed_ = false;
+  std::vector<Received> messages_;
+};
+
+std::string credentials(const std::string& dir, const std::string& user, const std::string& password) {
+  const std::string path = dir + "/credentials-" + user;
+  std::ofstream(path) << user << ":" << password << "\n";
+  return path;
+}
+
+MqttOptions options_for(const MosquittoBroker& b, const std::string& password = kPassword,
+                        const std::string& user = kUser) {
+  MqttOptions o;
+  EXPECT_TRUE(parse_mqtt_url("mqtt://127.0.0.1:" + std::to_string(b.port()), &o).ok());
+  o.credentials_file = credentials(b.dir(), user, password);
+  o.reconnect_min_s = 1;
+  o.reconnect_max_s = 1;
+  return o;
+}
+
+// The numbered payloads "0".."n-1" of `topic`, each seen at least once, first sightings in order.
+void expect_all_in_order(const std::vector<Received>& got, const std::string& topic, int n) {
+  int next = 0;
+  for (const auto& m : got) {
+    if (m.topic != topic) continue;
+    const int k = std::stoi(m.payload);
+    if (k == next) ++next;
+    else EXPECT_LT(k, next) << "message " << k << " arrived before " << next;  // a resend only
+  }
+  EXPECT_EQ(next, n) << "messages of " << topic << " missing from " << next;
+}
+
+auto count_of(const std::string& topic, int n) {
+  return [topic, n](const std::vector<Received>& v) {
+    int c = 0;
+    for (const auto& m : v) c += m.topic == topic;
+    return c >= n;
+  };
+}
+
+TEST(MqttUrl, ParsesHostPortAndScheme) {
+  MqttOptions o;
+  ASSERT_TRUE(parse_mqtt_url("mqtt://broker.lab:1999", &o).ok());
+  EXPECT_EQ(o.host, "broker.lab");
+  EXPECT_EQ(o.port, 1999);
+  EXPECT_FALSE(o.tls);
+  ASSERT_TRUE(parse_mqtt_url("mqtts://10.0.0.2", &o).ok());
+  EXPECT_EQ(o.port, 8883);
+  EXPECT_TRUE(o.tls);
+  for (const char* bad : {"http://x", "mqtt://", "mqtt://h:0", "mqtt://h:70000", "mqtt://h:12a", "mqtt://h/p"}) {
+    const Status s = parse_mqtt_url(bad, &o);
+    EXPECT_FALSE(s.ok()) << bad;
+    EXPECT_NE(s.message().find(bad), std::string::npos) << s.message();
+  }
+}
+
+TEST(MqttPublisher, BadCredentialsFileIsNamed) {
+  MqttOptions o;
+  o.credentials_file = "/nonexistent/gazeflow-credentials";
+  std::unique_ptr<MqttPublisher> p;
+  Status s = MqttPublisher::Create(o, &p);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("/nonexistent/gazeflow-credentials"), std::string::npos) << s.message();
+  const std::string path = ::testing::TempDir() + "/gazeflow-bad-credentials";
+  std::ofstream(path) << "no colon here\n";
+  o.credentials_file = path;
+  s = MqttPublisher::Create(o, &p);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("username:password"), std::string::npos) << s.message();
+}
+
+TEST(MqttPublisher, DeliversInOrderAndRetainsTheStatus) {
+  MosquittoBroker broker(one_user());
+  ASSERT_TRUE(broker.start().ok());
+  Subscriber sub(broker.port());
+  ASSERT_TRUE(sub.wait_subscribed());
+  std::unique_ptr<MqttPublisher> pub;
+  ASSERT_TRUE(MqttPublisher::Create(options_for(broker), &pub).ok());
+  constexpr int kN = 300;
+  for (int i = 0; i < kN; ++i) ASSERT_TRUE(pub->publish("gazeflow/rig1/event", std::to_string(i), 1, false).ok());
+  ASSERT_TRUE(pub->publish("gazeflow/rig1/status", "{\"state\":\"tracking\"}", 1, true).ok());
+  EXPECT_TRUE(pub->flush(15)) << pub->last_error();
+  expect_all_in_order(sub.wait_for(count_of("gazeflow/rig1/event", kN)), "gazeflow/rig1/event", kN);
+  const MqttStats st = pub->stats();
+  EXPECT_EQ(st.published, kN + 1);
+  EXPECT_EQ(st.delivered, kN + 1);
+  EXPECT_EQ(st.dropped_overflow + st.dropped_offline, 0);
+  EXPECT_TRUE(st.connected);
+  EXPECT_EQ(pub->last_error(), "");
+
+  // A subscriber arriving later gets the retained status at once.
+  Subscriber late(broker.port());
+  const auto got = late.wait_for(count_of("gazeflow/rig1/status", 1));
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got[0].topic, "gazeflow/rig1/status");
+  EXPECT_EQ(got[0].payload, "{\"state\":\"tracking\"}");
+  EXPECT_TRUE(got[0].retain);
+}
+
+TEST(MqttPublisher, WrongPasswordIsRefusedAndSaysSo) {
+  MosquittoBroker broker(one_user());
+  ASSERT_TRUE(broker.start().ok());
+  Subscriber sub(broker.port());
+  ASSERT_TRUE(sub.wait_subscribed());
+  std::unique_ptr<MqttPublisher> pub;
+  ASSERT_TRUE(MqttPublisher::Create(options_for(broker, "wrong"), &pub).ok());
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(pub->publish("gazeflow/rig1/event", std::to_string(i), 1, false).ok());
+  EXPECT_FALSE(pub->flush(3));
+  EXPECT_NE(pub->last_error().find("not authorised"), std::string::npos) << pub->last_error();
+  const MqttStats st = pub->stats();
+  EXPECT_FALSE(st.connected);
+  EXPECT_EQ(st.connects, 0);
+  EXPECT_EQ(st.queued, 5);
+  EXPECT_TRUE(sub.wait_for(count_of("gazeflow/rig1/event", 1), 0.5).empty());
+}
+
+TEST(MqttPublisher, NoQueuedMessageIsLostAcrossABrokerRestart) {
+  MosquittoBroker broker(one_user());
+  ASSERT_TRUE(broker.start().ok());
+  auto sub = std::make_unique<Subscriber>(broker.port(), "gazeflow-test-durable");
+  ASSERT_TRUE(sub->wait_subscribed());
+  std::unique_ptr<MqttPublisher> pub;
+  ASSERT_TRUE(MqttPublisher::Create(options_for(broker), &pub).ok());
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(pub->publish("gazeflow/rig1/event", std::to_string(i), 1, false).ok());
+  ASSERT_TRUE(pub->flush(15)) << pub->last_error();
+
+  broker.stop();  // the subscriber's durable session is saved; its client is gone meanwhile
+  sub.reset();
+  for (int k = 0; k < 500 && pub->stats().connected; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_FALSE(pub->stats().connected) << "the publisher did not notice the broker go";
+  for (int i = 50; i < 100; ++i) {
+    ASSERT_TRUE(pub->publish("gazeflow/rig1/event", std::to_string(i), 1, false).ok());
+    ASSERT_TRUE(pub->publish("gazeflow/rig1/pose", std::to_string(i), 0, false).ok());
+  }
+  MqttStats st = pub->stats();
+  EXPECT_EQ(st.queued, 50);
+  EXPECT_EQ(st.dropped_offline, 50);  // poses: the local poses.csv keeps them
+  EXPECT_NE(pub->last_error().find("connection to the broker lost"), std::string::npos) << pub->last_error();
+
+  ASSERT_TRUE(broker.start().ok());
+  EXPECT_TRUE(pub->flush(20)) << pub->last_error();
+  st = pub->stats();
+  EXPECT_TRUE(st.connected);
+  EXPECT_GE(st.connects, 2);
+  EXPECT_EQ(st.queued, 0);
+  EXPECT_EQ(st.dropped_overflow, 0);
+  Subscriber back(broker.port(), "gazeflow-test-durable");
+  const auto got = back.wait_for(count_of("gazeflow/rig1/event", 50));
+  // The first 50 reached the first subscriber; the rest wait in its durable session.
+  int next = 50;
+  for (const auto& m : got)
+    if (m.topic == "gazeflow/rig1/event" && std::stoi(m.payload) == next) ++next;
+  EXPECT_EQ(next, 100) << "events lost across the restart from " << next;
+}
+
+// The documented lab ACL (docs/examples/mosquitto.acl): a rig publishes only under its own
+// topic, and the instructor reads every rig.
+TEST(MqttPublisher, LabAclKeepsEachRigUnderItsOwnTopic) {
+  MosquittoBroker broker({{"rig1", "p1"}, {"rig2", "p2"}, {"instructor", "pi"}},
+                         std::string(GAZEFLOW_SOURCE_DIR) + "/docs/examples/mosquitto.acl");
+  ASSERT_TRUE(broker.start().ok());
+  Subscriber instructor(broker.port(), "", "instructor", "pi");
+  ASSERT_TRUE(instructor.wait_subscribed());
+  std::unique_ptr<MqttPublisher> rig1, rig2;
+  ASSERT_TRUE(MqttPublisher::Create(options_for(broker, "p1", "rig1"), &rig1).ok());
+  ASSERT_TRUE(MqttPublisher::Create(options_for(broker, "p2", "rig2"), &rig2).ok());
+  ASSERT_TRUE(rig1->publish("gazeflow/rig2/event", "forged", 1, false).ok());  // not its topic
+  ASSERT_TRUE(rig1->publish("gazeflow/rig1/event", "1", 1, false).ok());
+  ASSERT_TRUE(rig2->publish("gazeflow/rig2/event", "2", 1, false).ok());
+  EXPECT_TRUE(rig1->flush(15)) << rig1->last_error();
+  EXPECT_TRUE(rig2->flush(15)) << rig2->last_error();
+  const auto got = instructor.wait_for([](const std::vector<Received>& v) { return v.size() >= 2; });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a forged message would be here by now
+  const auto all = instructor.wait_for([](const std::vector<Received>&) { return true; }, 0);
+  ASSERT_EQ(all.size(), 2u);
+  for (const auto& m : all) EXPECT_NE(m.payload, "forged") << m.topic;
+  // The instructor may not publish at all.
+  std::unique_ptr<MqttPublisher> page;
+  ASSERT_TRUE(MqttPublisher::Create(options_for(broker, "pi", "instructor"), &page).ok());
+  ASSERT_TRUE(page->publish("gazeflow/rig1/event", "from-page", 1, false).ok());
+  EXPECT_TRUE(page->flush(15));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(instructor.wait_for([](const std::vector<Received>&) { return true; }, 0).size(), 2u);
+}
+
+TEST(MqttPublisher, QueueIsBoundedWhileNoBrokerIsThere) {
+  MqttOptions o;
+  ASSERT_TRUE(parse_mqtt_url("mqtt://127.0.0.1:" + std::to_string(testing::free_loopback_port()), &o).ok());
+  o.max_queued = 10;
+  std::unique_ptr<MqttPublisher> pub;
+  ASSERT_TRUE(MqttPublisher::Create(o, &pub).ok());
+  for (int i = 0; i < 15; ++i) ASSERT_TRUE(pub->publish("gazeflow/rig1/event", std::to_string(i), 1, false).ok());
+  ASSERT_TRUE(pub->publish("gazeflow/rig1/pose", "x", 0, false).ok());
+  const MqttStats st = pub->stats();
+  EXPECT_EQ(st.queued, 10);
+  EXPECT_EQ(st.dropped_overflow, 5);
+  EXPECT_EQ(st.dropped_offline, 1);
+  EXPECT_FALSE(st.connected);
+  EXPECT_FALSE(pub->publish("gazeflow/#", "x", 1, false).ok());  // wildcards are not topics
+  EXPECT_FALSE(pub->publish("gazeflow/rig1/event", "x", 2, false).ok());
+}
+
+}  // namespace
+}  // namespace gazeflow
