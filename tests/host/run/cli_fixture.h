@@ -56,9 +56,13 @@ class CliFixture : public ::testing::Test {
   // ctest runs each test in its own process: the rendered session is cached in /tmp for the
   // current gazeflow binary (which contains the simulator), rendered once and published
   // with an atomic rename so that concurrent test processes never see half a session.
+  // A rebuilt binary removes the caches of its older builds.
   static std::string rendered_session() {
     const fs::path tmp = fs::temp_directory_path();
-    const std::string name = "drive" + std::to_string(kFrames) + "_" + std::to_string(::getuid());
+    // Per checkout (the binary's path) as well: two checkouts testing at once must not
+    // remove each other's caches as "older binaries".
+    const std::string name = "drive" + std::to_string(kFrames) + "_" + std::to_string(::getuid()) + "_" +
+                             std::to_string(std::hash<std::string>{}(GAZEFLOW_BINARY) % 1000000007u);
     const std::string prefix = "gazeflow_test_cache_" + name + "_";
     const std::string stamp =
         std::to_string(fs::last_write_time(GAZEFLOW_BINARY).time_since_epoch().count());

@@ -124,6 +124,24 @@ TEST_F(RunCommand, BatchMatchesRunAndDedupesNames) {
   EXPECT_EQ(count_lines(r.out), 3) << r.out;  // header + one line per session
 }
 
+// On Vulkan (lavapipe here) the sessions of a batch share one device through the pipelined
+// kernel node (batches in flight, collected off the TBB workers): each session's poses.csv is
+// byte-identical to the session run alone on the same device.
+TEST_F(RunCommand, BatchOnVulkanMatchesRunOnVulkan) {
+  const fs::path solo = root_ / "out_vk_solo", batch = root_ / "out_vk_batch";
+  const Result a = gazeflow("run " + session_ + " -o " + solo.string() + " --backend vulkan --max-frames 4");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_NE(a.err.find("vulkan"), std::string::npos) << a.err;
+  const Result r = gazeflow("batch " + session_ + " " + session_ + "/ -o " + batch.string() +
+                            " --backend vulkan --max-frames 4 -j 2");
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const std::string expected = slurp(solo / "poses.csv");
+  EXPECT_EQ(count_lines(expected), 5);
+  EXPECT_EQ(slurp(batch / "drive" / "poses.csv"), expected);
+  EXPECT_EQ(slurp(batch / "drive-2" / "poses.csv"), expected);
+  EXPECT_EQ(summary(solo).find("backend")->string, "vulkan");
+}
+
 // FORMATS.md allows left.<ext> / right.<ext> videos instead of frame folders.
 TEST_F(RunCommand, RunsOnAVideoSession) {
   const fs::path d = root_ / "video_session";
