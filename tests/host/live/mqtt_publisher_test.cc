@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <mosquitto.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <fstream>
@@ -161,7 +162,13 @@ TEST(MqttPublisher, DeliversInOrderAndRetainsTheStatus) {
   for (int i = 0; i < kN; ++i) ASSERT_TRUE(pub->publish("gazeflow/rig1/event", std::to_string(i), 1, false).ok());
   ASSERT_TRUE(pub->publish("gazeflow/rig1/status", "{\"state\":\"tracking\"}", 1, true).ok());
   EXPECT_TRUE(pub->flush(15)) << pub->last_error();
-  expect_all_in_order(sub.wait_for(count_of("gazeflow/rig1/event", kN)), "gazeflow/rig1/event", kN);
+  // Wait for the last number rather than a count: a redelivered duplicate may come too.
+  expect_all_in_order(sub.wait_for([](const std::vector<Received>& v) {
+                        return !v.empty() && std::any_of(v.begin(), v.end(), [](const Received& m) {
+                          return m.topic == "gazeflow/rig1/event" && m.payload == std::to_string(kN - 1);
+                        });
+                      }),
+                      "gazeflow/rig1/event", kN);
   const MqttStats st = pub->stats();
   EXPECT_EQ(st.published, kN + 1);
   EXPECT_EQ(st.delivered, kN + 1);
@@ -227,11 +234,15 @@ TEST(MqttPublisher, NoQueuedMessageIsLostAcrossABrokerRestart) {
   EXPECT_EQ(st.queued, 0);
   EXPECT_EQ(st.dropped_overflow, 0);
   Subscriber back(broker.port(), "gazeflow-test-durable");
-  const auto got = back.wait_for(count_of("gazeflow/rig1/event", 50));
-  // The first 50 reached the first subscriber; the rest wait in its durable session.
-  int next = 50;
-  for (const auto& m : got)
-    if (m.topic == "gazeflow/rig1/event" && std::stoi(m.payload) == next) ++next;
+  // The first 50 reached the first subscriber; the rest wait in its durable session. At least
+  // once: a redelivered duplicate may come too, so wait for the numbers, not a count.
+  auto reached = [](const std::vector<Received>& v) {
+    int next = 50;
+    for (const auto& m : v)
+      if (m.topic == "gazeflow/rig1/event" && std::stoi(m.payload) == next) ++next;
+    return next;
+  };
+  const int next = reached(back.wait_for([&](const std::vector<Received>& v) { return reached(v) == 100; }));
   EXPECT_EQ(next, 100) << "events lost across the restart from " << next;
 }
 
