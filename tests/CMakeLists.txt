@@ -10,6 +10,12 @@ target_compile_definitions(gazeflow_test_support INTERFACE
   GAZEFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GAZEFLOW_BINARY="$<TARGET_FILE:gazeflow>")
 
+# The CLI tests run the gazeflow binary itself, on lavapipe too: in sanitizer builds it keeps
+# dlclose'd libraries mapped as the test executables do (docs/sanitizers.md).
+if(GAZEFLOW_SANITIZE)
+  target_sources(gazeflow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/keep_libraries_loaded.cc)
+endif()
+
 # One executable per test folder (tests/host/sim -> tests_host_sim), so folders build alone.
 file(GLOB_RECURSE all_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 set(test_dirs)
