@@ -79,6 +79,9 @@ bool pnm_header_size(const std::vector<unsigned char>& b, ImageHeaderSize* out) 
     if (at >= b.size() || !std::isdigit(b[at])) return false;
     x = 0;
     for (; at < b.size() && std::isdigit(b[at]); ++at) x = std::min<uint64_t>(x * 10 + (b[at] - '0'), uint64_t(1) << 40);
+    // OpenCV's reader consumes the byte that ends a number, whatever it is: a '#' right
+    // after the width starts no comment there, and the height follows it ("30606#33655").
+    ++at;
   }
   out->width = v[0];
   out->height = v[1];

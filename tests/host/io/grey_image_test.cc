@@ -89,6 +89,8 @@ TEST(GreyImage, HeadersDeclaringHugeImagesAreRefusedBeforeDecoding) {
       {"huge.tif", tif},
       {"huge.png", png16},
       {"wide.pgm", "P5\n70000 1\n255\n" + std::string(64, '\0')},
+      // Found by the fuzzer: OpenCV reads 30606 x 33655 here, the '#' ending the width.
+      {"hash.ppm", std::string("P6\t30606#33655\n\r1#1")},
   };
   for (const auto& [name, content] : files) {
     const std::string path = (dir / name).string();
