@@ -225,13 +225,14 @@ Status NccKernelVk::submit(std::span<const cv::Mat> images, std::span<const NccJ
   std::vector<std::array<uint32_t, 4>> tiles;
   std::vector<bool> used(images.size(), false);
   uint64_t out_floats = 0;
-  // The variant: from the mean width of the windows, clipped as below.
+  // Windows clipped (same rule as the CPU backend) once; the variant from their mean width.
+  std::vector<cv::Rect> clipped(jobs.size());
   uint64_t width_sum = 0, n_windows = 0;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const NccAtlasEntry& e = *atlas_.find(jobs[i].texture);
-    const cv::Rect w = clip_ncc_window(jobs[i].window, images[jobs[i].image].size(), e.side / 2);
-    if (w.empty()) continue;
-    width_sum += static_cast<uint64_t>(w.width);
+    clipped[i] = clip_ncc_window(jobs[i].window, images[jobs[i].image].size(), e.side / 2);
+    if (clipped[i].empty()) continue;
+    width_sum += static_cast<uint64_t>(clipped[i].width);
     ++n_windows;
   }
   const bool wide = n_windows > 0 && width_sum >= kWideWindow * n_windows;
@@ -245,7 +246,7 @@ Status NccKernelVk::submit(std::span<const cv::Mat> images, std::span<const NccJ
     const int K = static_cast<int>(e.sizes.size());
     NccResult& r = results[i];
     r = NccResult{};
-    r.window = clip_ncc_window(job.window, img.size(), e.side / 2);
+    r.window = clipped[i];
     r.n_sizes = K;
     if (r.window.empty()) continue;
 

@@ -197,15 +197,24 @@ class FakeProcessor final : public FrameProcessor {
   double hash_ = 0;
 };
 
-// Forwards to another kernel, counts run() calls and optionally sleeps in each (so that
-// several sessions' requests pile up behind it).
-class CountingKernel final : public NccKernel {
+// Forwards the atlas calls to another kernel; the doubles below change how batches run.
+class ForwardingKernel : public NccKernel {
  public:
-  explicit CountingKernel(NccKernel& inner, int sleep_us = 0) : inner_(inner), sleep_us_(sleep_us) {}
+  explicit ForwardingKernel(NccKernel& inner) : inner_(inner) {}
   const char* name() const override { return inner_.name(); }
   Status add_texture(const NccTexture& t, int* id) override { return inner_.add_texture(t, id); }
   Status update_texture(int id, const cv::Mat& p) override { return inner_.update_texture(id, p); }
   Status remove_texture(int id) override { return inner_.remove_texture(id); }
+
+ protected:
+  NccKernel& inner_;
+};
+
+// Counts run() calls and optionally sleeps in each (so that several sessions' requests pile
+// up behind it).
+class CountingKernel final : public ForwardingKernel {
+ public:
+  explicit CountingKernel(NccKernel& inner, int sleep_us = 0) : ForwardingKernel(inner), sleep_us_(sleep_us) {}
   Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
              std::span<NccResult> results, const NccRunOptions& options = {},
              NccMaps* maps = nullptr) override {
@@ -219,7 +228,6 @@ class CountingKernel final : public NccKernel {
   std::atomic<int> runs{0}, overlapping_runs{0};
 
  private:
-  NccKernel& inner_;
   int sleep_us_;
   std::atomic<bool> in_run_{false};
 };
@@ -227,14 +235,11 @@ class CountingKernel final : public NccKernel {
 // A device stand-in: submit() keeps the batch, collect() "runs" it (sleeping `device_us`
 // first) with the inner kernel. Records the threads that submitted (graph tasks) and that
 // collected, the most batches in flight at once, and breaches of max_in_flight().
-class AsyncKernel final : public NccKernel {
+class AsyncKernel final : public ForwardingKernel {
  public:
   AsyncKernel(NccKernel& inner, int max_in_flight, int device_us)
-      : inner_(inner), max_(max_in_flight), device_us_(device_us) {}
+      : ForwardingKernel(inner), max_(max_in_flight), device_us_(device_us) {}
   const char* name() const override { return "async_fake"; }
-  Status add_texture(const NccTexture& t, int* id) override { return inner_.add_texture(t, id); }
-  Status update_texture(int id, const cv::Mat& p) override { return inner_.update_texture(id, p); }
-  Status remove_texture(int id) override { return inner_.remove_texture(id); }
   Status run(std::span<const cv::Mat> images, std::span<const NccJob> jobs,
              std::span<NccResult> results, const NccRunOptions& options = {},
              NccMaps* maps = nullptr) override {
@@ -284,7 +289,6 @@ class AsyncKernel final : public NccKernel {
     std::vector<NccResult> out;
     Status status;
   };
-  NccKernel& inner_;
   int max_, device_us_;
   std::mutex mutex_;
   int next_slot_ = 0;
