@@ -124,6 +124,7 @@ struct Session {
                [this](const WorkPtr& w, Stage::output_ports_type& out) { run_finish(w, out); }),
         order_out(impl.g, [](const WorkPtr& w) { return w->seq; }),
         sink(impl.g, flow::serial, [this](const WorkPtr& w) { return write(w); }) {
+    feed_limit = in_flight;
     // Frames in flight: source → limiter … sink → limiter.decrementer().
     flow::make_edge(source, limiter);
     flow::make_edge(limiter, decode);
@@ -152,6 +153,41 @@ struct Session {
   Status final_status() {
     std::lock_guard<std::mutex> lock(error_mutex);
     return error;
+  }
+
+  // Push mode: called on a capture thread after each push, and from the sink as frames leave.
+  // Takes queued frames while fewer than in_flight are out; the end marker once the feed is
+  // closed and empty, or the session stopped at an error.
+  void pull_feed() {
+    std::vector<WorkPtr> out;
+    {
+      std::lock_guard<std::mutex> lock(feed_mutex);
+      while (!end_sent && feed_out < feed_limit) {
+        auto w = std::make_shared<FrameWork>();
+        w->session = this;
+        bool closed = stop_reading.load();
+        Status why;
+        if (!closed && spec.feed->pop(&w->frame, &closed, &why)) {
+          w->seq = next_seq++;
+          ++feed_out;
+          out.push_back(std::move(w));
+          continue;
+        }
+        if (!closed) break;
+        w->seq = next_seq++;
+        if (!why.ok()) fail(w->seq, why);
+        w->end = true;
+        end_sent = true;
+        out.push_back(std::move(w));
+      }
+    }
+    for (auto& w : out) decode.try_put(w);
+  }
+  void start_feed() {
+    started = true;
+    if (spec.on_start) spec.on_start();
+    spec.feed->set_listener([this] { pull_feed(); });
+    pull_feed();
   }
 
   WorkPtr read(tbb::flow_control& fc) {
@@ -292,6 +328,10 @@ struct Session {
         }
       }
       ended = true;
+      if (spec.feed) {
+        spec.feed->set_listener(nullptr);  // no capture thread calls into this session now
+        impl.g.release_wait();             // reserved by run()
+      }
       impl.start_next();
     } else if (!w->skip && !sink_failed) {
       Status s;
@@ -304,6 +344,13 @@ struct Session {
         sink_failed = true;
         fail(w->seq, s);
       }
+    }
+    if (spec.feed && !w->end) {
+      {
+        std::lock_guard<std::mutex> lock(feed_mutex);
+        --feed_out;
+      }
+      pull_feed();
     }
     return flow::continue_msg();
   }
@@ -319,7 +366,9 @@ struct Session {
   NccKernel& kernel;
   KernelBatcher& batcher;
 
-  // Source state (source body only: input_node calls it serially).
+  // Source state (source body only: input_node calls it serially; in push mode, feed_mutex).
+  std::mutex feed_mutex;
+  int feed_out = 0, feed_limit = 1;  // push mode: frames between feed and sink, and their cap
   size_t next_seq = 0;
   bool end_sent = false, started = false, splits = false;
   std::atomic<bool> stop_reading{false};     // any failure: read no further frames
@@ -388,7 +437,10 @@ void SessionGraph::Impl::complete_batches() {
 
 void SessionGraph::Impl::start_next() {
   std::lock_guard<std::mutex> lock(start_mutex);
-  if (next_to_start < sessions.size()) sessions[next_to_start++]->source.activate();
+  if (next_to_start >= sessions.size()) return;
+  Session& s = *sessions[next_to_start++];
+  if (s.spec.feed) s.start_feed();
+  else s.source.activate();
 }
 
 Status SessionGraphOptions::Check() const {
@@ -414,8 +466,9 @@ int SessionGraph::add_session(SessionSpec spec) {
 Status SessionGraph::run() {
   if (Status s = options_.Check(); !s.ok()) return Status::Error("session graph: " + s.message());
   for (const auto& s : impl_->sessions)
-    if (!s->spec.source || !s->spec.processor)
-      return Status::Error("session graph: a session has no source or no processor");
+    if (!s->spec.source == !s->spec.feed || !s->spec.processor)
+      return Status::Error(
+          "session graph: a session needs a processor and either a source or a feed");
   const size_t n = impl_->sessions.size();
   const size_t first = options_.max_concurrent_sessions > 0
                            ? std::min(n, static_cast<size_t>(options_.max_concurrent_sessions))
@@ -425,6 +478,9 @@ Status SessionGraph::run() {
   std::thread completer([this] { impl_->complete_batches(); });
   Status failed;
   try {
+    // A live session may have no work in the graph while it waits for its camera.
+    for (const auto& s : impl_->sessions)
+      if (s->spec.feed) impl_->g.reserve_wait();
     for (size_t i = 0; i < first; ++i) impl_->start_next();
     impl_->g.wait_for_all();
   } catch (...) {

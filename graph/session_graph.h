@@ -18,6 +18,7 @@
 
 #include "base/status.h"
 #include "engine/pipeline/frame_result.h"
+#include "graph/frame_feed.h"
 #include "graph/frame_processor.h"
 #include "graph/frame_source.h"
 #include "graph/kernel_batcher.h"
@@ -39,6 +40,10 @@ struct SessionGraphOptions {
 
 struct SessionSpec {
   FrameSource* source = nullptr;        // not owned; used by one thread at a time
+  // Not owned; instead of `source`, for a live rig (push mode): frames are taken from the
+  // feed as its capture thread pushes them, at most in_flight at once, and no TBB thread
+  // ever waits for one. The session ends once the feed is closed and drained (or at an error).
+  FrameFeed* feed = nullptr;
   FrameProcessor* processor = nullptr;  // not owned
   // Each frame's result, in frame order, one call at a time for this session (calls of
   // different sessions run concurrently). An error stops the session with that error.

@@ -7,11 +7,56 @@ find_package(PNG REQUIRED)
 # Eclipse Mosquitto's client library for the live MQTT output (host/live).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)
+# nlohmann-json for the live payloads, CLI11 for command lines (header-only, Debian packages).
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+# cpp-httplib serves the instructor page of gazeflow live (host/live/web_server.cc). Its
+# pkg-config flags add -I/usr/include, which would turn system headers' warnings on for every
+# file: only the library and its definitions (as Debian built it), on the one file using it.
+find_library(HTTPLIB_LIBRARY cpp-httplib REQUIRED)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/live/web_server.cc PROPERTIES
+  COMPILE_DEFINITIONS "CPPHTTPLIB_OPENSSL_SUPPORT;CPPHTTPLIB_ZLIB_SUPPORT;CPPHTTPLIB_BROTLI_SUPPORT")
+
+# The instructor page (host/live/web/) and mqtt.js's browser bundle, installed from npm into the
+# build tree (package-lock.json pins it) and embedded in the binary.
+find_program(NPM npm REQUIRED)
+set(web_src ${CMAKE_CURRENT_SOURCE_DIR}/live/web)
+set(web_npm ${CMAKE_BINARY_DIR}/web)
+set(mqtt_js ${web_npm}/node_modules/mqtt/dist/mqtt.min.js)
+add_custom_command(
+  OUTPUT ${mqtt_js}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${web_npm}
+  COMMAND ${CMAKE_COMMAND} -E copy ${web_src}/package.json ${web_src}/package-lock.json ${web_npm}/
+  COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error
+  COMMAND ${CMAKE_COMMAND} -E touch ${mqtt_js}
+  WORKING_DIRECTORY ${web_npm}
+  DEPENDS ${web_src}/package.json ${web_src}/package-lock.json
+  COMMENT "npm ci: the instructor page's MQTT client"
+  VERBATIM)
+set(web_files index.html app.js style.css)
+set(web_pairs "mqtt.min.js=${mqtt_js}")
+set(web_deps ${mqtt_js})
+foreach(f ${web_files})
+  list(APPEND web_pairs "${f}=${web_src}/${f}")
+  list(APPEND web_deps ${web_src}/${f})
+endforeach()
+set(web_assets_cc ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc)
+string(REPLACE ";" "\\;" web_pairs_arg "${web_pairs}")
+add_custom_command(
+  OUTPUT ${web_assets_cc}
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${web_pairs}" -DOUT=${web_assets_cc} -P ${web_src}/embed_web.cmake
+  DEPENDS ${web_deps} ${web_src}/embed_web.cmake
+  COMMENT "embedding the instructor page"
+  VERBATIM)
+list(APPEND host_sources ${web_assets_cc})
+
 add_library(gazeflow_host STATIC ${host_sources})
 target_link_libraries(gazeflow_host
   PUBLIC gazeflow_graph gazeflow_engine gazeflow_kernels
          opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
-         opencv_objdetect TBB::tbb PNG::PNG PkgConfig::MOSQUITTO)
+         opencv_objdetect TBB::tbb PNG::PNG PkgConfig::MOSQUITTO
+         nlohmann_json::nlohmann_json CLI11::CLI11
+  PRIVATE ${HTTPLIB_LIBRARY})
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(gazeflow main.cc ${cli_sources})

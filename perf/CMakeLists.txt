@@ -7,6 +7,7 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE gazeflow_host benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE
     GAZEFLOW_OPENCV_SAMPLES="/usr/share/doc/opencv-doc/examples/data"
-    GAZEFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    GAZEFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GAZEFLOW_BINARY_DIR="${CMAKE_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/perf)
 endforeach()

@@ -8,7 +8,8 @@ add_library(gazeflow_test_support INTERFACE)
 target_compile_definitions(gazeflow_test_support INTERFACE
   GAZEFLOW_OPENCV_SAMPLES="${GAZEFLOW_OPENCV_SAMPLES}"
   GAZEFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  GAZEFLOW_BINARY="$<TARGET_FILE:gazeflow>")
+  GAZEFLOW_BINARY="$<TARGET_FILE:gazeflow>"
+  GAZEFLOW_WEB_NODE_MODULES="${CMAKE_BINARY_DIR}/web/node_modules")
 
 # The CLI tests run the gazeflow binary itself, on lavapipe too: in sanitizer builds it keeps
 # dlclose'd libraries mapped as the test executables do (docs/sanitizers.md).

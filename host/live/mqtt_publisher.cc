@@ -35,6 +35,7 @@ struct MqttPublisher::Impl {
   mutable std::mutex mutex;
   std::condition_variable changed;
   bool connected = false;
+  bool refused = false;  // the broker answered a connection attempt with a refusal
   std::deque<Message> pending;  // QoS 1, waiting for a connection, oldest first
   std::set<int> unacked;        // mids of QoS 1 messages handed to libmosquitto
   MqttStats stats;
@@ -68,9 +69,12 @@ struct MqttPublisher::Impl {
     std::lock_guard<std::mutex> lock(self->mutex);
     if (rc != 0) {
       self->error = std::string("broker refused the connection: ") + mosquitto_connack_string(rc);
+      self->refused = true;
+      self->changed.notify_all();
       return;
     }
     self->connected = true;
+    self->refused = false;
     ++self->stats.connects;
     self->error.clear();
     self->drain_locked();
@@ -231,6 +235,15 @@ bool MqttPublisher::flush(double timeout_s) {
   std::unique_lock<std::mutex> lock(p.mutex);
   return p.changed.wait_for(lock, std::chrono::duration<double>(timeout_s),
                             [&] { return p.pending.empty() && p.unacked.empty(); });
+}
+
+MqttConnectOutcome MqttPublisher::wait_connected(double timeout_s) {
+  Impl& p = *impl_;
+  std::unique_lock<std::mutex> lock(p.mutex);
+  p.changed.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                     [&] { return p.connected || p.refused; });
+  if (p.connected) return MqttConnectOutcome::kConnected;
+  return p.refused ? MqttConnectOutcome::kRefused : MqttConnectOutcome::kUnreachable;
 }
 
 MqttStats MqttPublisher::stats() const {

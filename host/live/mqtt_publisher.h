@@ -45,6 +45,8 @@ struct MqttStats {
   bool connected = false;
 };
 
+enum class MqttConnectOutcome { kConnected, kRefused, kUnreachable };
+
 class MqttPublisher {
  public:
   // Starts the client's network thread and its first connection attempt; returns at once. An
@@ -60,6 +62,10 @@ class MqttPublisher {
   Status publish(const std::string& topic, const std::string& payload, int qos, bool retain);
   // Waits up to `timeout_s` for every QoS 1 message to be acknowledged; false on timeout.
   bool flush(double timeout_s);
+  // Waits up to `timeout_s` for a connection or for the broker to refuse one (credentials, ACL
+  // of the client id): what a command checks before it starts, to fail fast on a wrong
+  // password while an absent broker is only retried.
+  MqttConnectOutcome wait_connected(double timeout_s);
   MqttStats stats() const;
   // Why the last connection attempt failed or the connection dropped ("" while it is fine).
   std::string last_error() const;

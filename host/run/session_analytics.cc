@@ -53,6 +53,7 @@ Status SessionAnalytics::write(const std::vector<Event>& events) {
   for (const Event& e : events) {
     if (Status s = events_.write(e); !s.ok()) return s;
     ++events_written_;
+    if (on_event_) on_event_(e);
   }
   return Status::Ok();
 }

@@ -1,6 +1,7 @@
 // The distraction analytics of one running session (docs/analytics.md): each FrameResult
 // becomes a GazeSample for a DistractionMonitor, completed events go to events.csv at once.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,9 @@ class SessionAnalytics {
   // Closes events.csv (after finish()).
   Status close() { return events_.close(); }
 
+  // Called with each event once it is in events.csv (gazeflow live publishes them).
+  void set_event_listener(std::function<void(const Event&)> f) { on_event_ = std::move(f); }
+
   SessionStatistics statistics() const { return monitor_->statistics(); }
   const GazeSummary& gaze() const { return gaze_; }
   const std::string& events_path() const { return events_.path(); }
@@ -42,6 +46,7 @@ class SessionAnalytics {
   GazeSummary gaze_;
   int events_written_ = 0;
   bool finished_ = false;
+  std::function<void(const Event&)> on_event_;
 };
 
 }  // namespace gazeflow

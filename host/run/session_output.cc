@@ -70,8 +70,9 @@ Status SessionOutput::open(const std::string& dir,
   return analytics_->open(events_path(), analytics->options, analytics->tasks);
 }
 
-Status SessionOutput::write_row(const PoseRow& row, bool success) {
+Status SessionOutput::write_row(const PoseRow& row, bool success, bool processed) {
   if (Status s = writer_.write(row); !s.ok()) return s;
+  if (on_row_) on_row_(row, processed);
   ++frames_;
   with_pose_ += success;
   if (init_frame_ >= 0) {
@@ -86,12 +87,12 @@ Status SessionOutput::write(const FrameResult& r) {
     PoseRow gap;  // a missing frame: no pose
     gap.frame = k;
     gap.time_s = k / fps_;
-    if (Status s = write_row(gap, false); !s.ok()) return s;
+    if (Status s = write_row(gap, false, false); !s.ok()) return s;
     ++missing_;
   }
   last_frame_ = r.frame;
   if (r.model_created && init_frame_ < 0) init_frame_ = r.frame;
-  if (Status s = write_row(to_pose_row(r), r.success); !s.ok()) return s;
+  if (Status s = write_row(to_pose_row(r), r.success, true); !s.ok()) return s;
   last_state_ = r.state;
   return analytics_ ? analytics_->add(r) : Status::Ok();
 }

@@ -3,6 +3,7 @@
 // events.csv row by row (whole rows, so an interrupted run keeps what it wrote), and
 // summary.json written last and atomically.
 #pragma once
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,6 +57,12 @@ class SessionOutput {
   std::string marker_path() const { return dir_ + "/" + output_files::kRunMarker; }
   // Null when the output runs no analytics.
   const SessionAnalytics* analytics() const { return analytics_.get(); }
+  SessionAnalytics* analytics() { return analytics_.get(); }
+  // Called with each row once it is in poses.csv; `processed` is false for the rows of
+  // missing frames (gazeflow live publishes every row).
+  void set_row_listener(std::function<void(const PoseRow&, bool processed)> f) {
+    on_row_ = std::move(f);
+  }
 
   int frames() const { return frames_; }
   int frames_with_pose() const { return with_pose_; }
@@ -69,7 +76,7 @@ class SessionOutput {
  private:
   Status take_marker();
   void release_marker();
-  Status write_row(const PoseRow& row, bool success);
+  Status write_row(const PoseRow& row, bool success, bool processed);
 
   std::string dir_;
   double fps_ = 30;
@@ -77,6 +84,7 @@ class SessionOutput {
   bool committed_ = false;
   PosesWriter writer_;
   std::unique_ptr<SessionAnalytics> analytics_;
+  std::function<void(const PoseRow&, bool)> on_row_;
   int frames_ = 0, with_pose_ = 0, missing_ = 0, last_frame_ = -1;
   int init_frame_ = -1, after_init_ = 0, with_pose_after_init_ = 0;
   TrackerState last_state_ = TrackerState::kInitialising;

@@ -78,6 +78,37 @@ static RunOptionsRecord options_record(const RunOptions& o) {
   return r;
 }
 
+void fill_tracking_summary(const TrackerStats& st, const SessionOutput& output,
+                           const RunOptions& options, const KernelSet& kernels,
+                           RunSummary* sum) {
+  sum->init_frame = st.init_frame;
+  sum->frames = output.frames();
+  sum->frames_with_pose = output.frames_with_pose();
+  sum->missing_frames = output.missing_frames();
+  sum->success_rate_after_init = output.success_rate_after_init();
+  sum->models_built = st.models_built;
+  sum->losses = st.losses;
+  sum->reacquired = st.reacquired;
+  sum->model_features = st.features;
+  sum->extensions = st.extensions;
+  sum->ba_runs = st.ba.runs;
+  sum->ba_keyframes = st.ba.keyframes;
+  sum->ba_solve_ms = st.ba.solve_ms;
+  sum->ba_last_rms_px = st.ba.last_rms_px;
+  sum->ba_stopped = st.ba.stopped;
+  sum->reregister = options.reregister == ReregisterPolicy::kMixedView ? "mixed" : "step";
+  sum->backend = std::string(backend_name(kernels.backend));
+  sum->device = kernels.device;
+  sum->pose_solver = pose_solver_name(options.pose_solver);
+  sum->seed = options.seed;
+  sum->in_flight = options.in_flight;
+  sum->options = options_record(options);
+  if (const SessionAnalytics* a = output.analytics()) {
+    sum->statistics = a->statistics();
+    sum->gaze = a->gaze();
+  }
+}
+
 int worse_exit(int a, int b) { return severity(a) >= severity(b) ? a : b; }
 
 Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& options,
@@ -161,37 +192,12 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     const TrackerStats st = r.processor->tracker().stats();
     RunSummary& sum = rep.summary;
     sum.session = rep.session_dir;
-    sum.init_frame = st.init_frame;
-    sum.frames = r.output.frames();
-    sum.frames_with_pose = r.output.frames_with_pose();
-    sum.missing_frames = r.output.missing_frames();
-    sum.success_rate_after_init = r.output.success_rate_after_init();
-    sum.models_built = st.models_built;
-    sum.losses = st.losses;
-    sum.reacquired = st.reacquired;
-    sum.model_features = st.features;
-    sum.extensions = st.extensions;
-    sum.ba_runs = st.ba.runs;
-    sum.ba_keyframes = st.ba.keyframes;
-    sum.ba_solve_ms = st.ba.solve_ms;
-    sum.ba_last_rms_px = st.ba.last_rms_px;
-    sum.ba_stopped = st.ba.stopped;
-    sum.reregister = options.reregister == ReregisterPolicy::kMixedView ? "mixed" : "step";
-    sum.backend = std::string(backend_name(kernels.backend));
-    sum.device = kernels.device;
-    sum.pose_solver = pose_solver_name(options.pose_solver);
-    sum.seed = options.seed;
-    sum.in_flight = options.in_flight;
-    sum.options = options_record(options);
+    fill_tracking_summary(st, r.output, options, kernels, &sum);
     sum.wall_s = r.has_started ? std::chrono::duration<double>(r.ended - r.started).count() : 0;
     sum.fps = sum.wall_s > 0 ? sum.frames / sum.wall_s : 0;
     if (!graph_status.ok() && r.end_status.ok()) r.end_status = graph_status;
     if (!released.ok() && r.end_status.ok()) r.end_status = released;
     if (!finished.ok() && r.end_status.ok()) r.end_status = finished;
-    if (const SessionAnalytics* a = r.output.analytics()) {
-      sum.statistics = a->statistics();
-      sum.gaze = a->gaze();
-    }
     if (!r.end_status.ok()) sum.error = r.end_status.message();
     if (const int sig = interrupt_signal()) sum.interrupted = interrupt_signal_name(sig);
 

@@ -43,6 +43,12 @@ struct SessionReport {
   RunSummary summary;      // what summary.json holds (when the session ran)
 };
 
+class SessionOutput;
+// The summary.json fields that come from the tracker, the output and the options (not the
+// session's name, timing or end).
+void fill_tracking_summary(const TrackerStats& st, const SessionOutput& output,
+                           const RunOptions& options, const KernelSet& kernels, RunSummary* sum);
+
 // Opens every session (a session that cannot be opened gets exit code 1 and does not run),
 // runs the others together in one graph (options.jobs at a time), then writes each one's
 // summary.json. An error only when the graph itself failed.

@@ -57,12 +57,15 @@ class MosquittoBroker {
  public:
   // These users (name, password); anonymous clients are refused. With `acl_file`, the
   // broker enforces it (docs/examples/mosquitto.acl).
-  MosquittoBroker(std::vector<std::pair<std::string, std::string>> users, std::string acl_file = "")
+  // With `websockets`, also an MQTT-over-WebSockets listener (ws_port()) for the web page.
+  MosquittoBroker(std::vector<std::pair<std::string, std::string>> users, std::string acl_file = "",
+                  bool websockets = false)
       : users_(std::move(users)), acl_file_(std::move(acl_file)) {
     dir_ = std::filesystem::temp_directory_path() /
            ("gazeflow-broker-" + std::to_string(getpid()) + "-" + std::to_string(counter()++));
     std::filesystem::create_directories(dir_);
     port_ = free_loopback_port();
+    while (websockets && (ws_port_ < 0 || ws_port_ == port_)) ws_port_ = free_loopback_port();
   }
   MosquittoBroker(const MosquittoBroker&) = delete;
   MosquittoBroker& operator=(const MosquittoBroker&) = delete;
@@ -72,6 +75,7 @@ class MosquittoBroker {
     std::filesystem::remove_all(dir_, ec);
   }
   int port() const { return port_; }
+  int ws_port() const { return ws_port_; }
   std::string dir() const { return dir_.string(); }
 
   Status start() {
@@ -91,6 +95,9 @@ class MosquittoBroker {
       << "allow_anonymous false\n"
       << "password_file " << passwd << "\n"
       << (acl_file_.empty() ? "" : "acl_file " + acl_file_ + "\n")
+      // Mosquitto 2.0.11's WebSocket listener ignores an IP address but honours an interface
+      // name: "lo" keeps it on 127.0.0.1 (docs/live.md).
+      << (ws_port_ > 0 ? "listener " + std::to_string(ws_port_) + " lo\nprotocol websockets\n" : "")
       << "persistence true\n"
       << "persistence_location " << dir_.string() << "/\n"
       << "log_dest file " << (dir_ / "mosquitto.log").string() << "\n"
@@ -130,7 +137,7 @@ class MosquittoBroker {
   std::vector<std::pair<std::string, std::string>> users_;
   std::string acl_file_;
   std::filesystem::path dir_;
-  int port_ = -1;
+  int port_ = -1, ws_port_ = -1;
   pid_t pid_ = -1;
 };
 

@@ -1,0 +1,36 @@
+// Serves the instructor page (gazeflow live --http PORT) with cpp-httplib: the embedded files
+// and config.json, which tells the page the broker's WebSocket URL and the topic root. The
+// page then talks to the broker directly; this server never sees a result.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "base/status.h"
+
+namespace gazeflow {
+
+struct WebPageOptions {
+  std::string bind = "127.0.0.1";  // only this machine unless told otherwise
+  int port = 8080;                 // 0: any free port (tests)
+  std::string broker_ws;           // ws://HOST:PORT of the broker's WebSocket listener
+  std::string topic_root = "gazeflow";
+};
+
+class WebPageServer {
+ public:
+  // Binds and starts serving on a thread of its own; the error names the address and port.
+  static Status Start(const WebPageOptions& options, std::unique_ptr<WebPageServer>* out);
+  ~WebPageServer();  // stops serving and joins
+  WebPageServer(const WebPageServer&) = delete;
+  WebPageServer& operator=(const WebPageServer&) = delete;
+  int port() const { return port_; }
+
+  struct Impl;
+
+ private:
+  WebPageServer() = default;
+  std::unique_ptr<Impl> impl_;
+  int port_ = 0;
+};
+
+}  // namespace gazeflow
