@@ -101,8 +101,9 @@ RigStatus make_status(LiveRig& r, double period_s, bool take_recent) {
     s.mqtt_dropped = m.dropped_offline;
     s.mqtt_queued = m.queued;
   }
+  // end_status is written by the session's on_end before session_ended is set.
   if (!r.failure.ok()) s.error = r.failure.message();
-  else if (!r.end_status.ok()) s.error = r.end_status.message();
+  else if (r.session_ended && !r.end_status.ok()) s.error = r.end_status.message();
   return s;
 }
 
