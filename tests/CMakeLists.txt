@@ -35,6 +35,10 @@ foreach(d ${test_dirs})
   if(GAZEFLOW_SANITIZE)
     target_sources(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/keep_libraries_loaded.cc)
   endif()
+  # The subcommands' argument parser lives in the executable, not in gazeflow_host.
+  if(exe STREQUAL "tests_host_cli")
+    target_sources(${exe} PRIVATE ${CMAKE_SOURCE_DIR}/host/cli/args.cc)
+  endif()
   add_dependencies(${exe} gazeflow)
   gtest_discover_tests(${exe} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                        DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)

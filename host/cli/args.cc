@@ -1,10 +1,12 @@
-// Strict option parsing for gazeflow subcommands.
+// Strict option parsing for gazeflow subcommands, on CLI11.
 #include "host/cli/args.h"
 
 #include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+
+#include <CLI/CLI.hpp>
 
 namespace gazeflow::cli {
 
@@ -13,41 +15,62 @@ Args::Args(std::set<std::string> options, std::set<std::string> flags)
   flags_.insert("help");
 }
 
+// CLI11 does the parsing. Each command's options are declared to it as repeatable
+// single-value options (the last value wins in get(), all() keeps every one), so the commands
+// keep their flags, their own usage texts and their exit codes; only the wording of a few
+// parse errors is mapped back onto ours.
 bool Args::parse(int argc, char** argv) {
+  CLI::App app;
+  app.set_help_flag();  // -h/--help is one of our flags: the commands print their own usage
+  app.allow_windows_style_options(false);
+  app.positionals_at_end(false);
+  std::map<std::string, std::vector<std::string>> values;
+  std::map<std::string, int64_t> counts;
+  auto name_of = [](const std::string& k) { return k.size() == 1 ? "-" + k : "--" + k; };
+  for (const auto& k : options_)
+    app.add_option(name_of(k), values[k])
+        ->type_size(1)
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+        ->allow_extra_args(false);
+  for (const auto& k : flags_) {
+    const std::string names = k == "help" ? "-h,--help" : name_of(k);
+    app.add_flag(names, counts[k])->disable_flag_override();
+  }
+  app.add_option("positional", positional_)->allow_extra_args(true);
+  // "-o=DIR" is no short option form of ours (CLI11 would take "=DIR" as the value).
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "-h") a = "--help";
-    if (a.size() > 2 && a.rfind("--", 0) == 0) {
-      std::string key = a.substr(2), value;
-      bool inline_value = false;
-      if (auto eq = key.find('='); eq != std::string::npos) {
-        value = key.substr(eq + 1);
-        key = key.substr(0, eq);
-        inline_value = true;
-      }
-      if (flags_.count(key)) {
-        if (inline_value) { error_ = "option --" + key + " takes no value"; return false; }
-        values_.emplace(key, "1");
-      } else if (options_.count(key)) {
-        if (!inline_value) {
-          if (i + 1 >= argc) { error_ = "option --" + key + " needs a value"; return false; }
-          value = argv[++i];
-        }
-        values_.emplace(key, value);
-      } else {
-        error_ = "unknown option " + a.substr(0, a.find('='));
-        return false;
-      }
-    } else if (a.size() == 2 && a[0] == '-' && a[1] != '-' && options_.count(std::string(1, a[1]))) {
-      if (i + 1 >= argc) { error_ = "option " + a + " needs a value"; return false; }
-      values_.emplace(std::string(1, a[1]), argv[++i]);
-    } else if (a.size() > 1 && a[0] == '-') {
-      error_ = "unknown option " + a;
+    const std::string a = argv[i];
+    if (a.size() > 2 && a[0] == '-' && a[1] != '-' && a[2] == '=') {
+      error_ = "unknown option " + a.substr(0, 2) + "= (use " + a.substr(0, 2) + " VALUE)";
       return false;
-    } else {
-      positional_.push_back(a);
+    }
+    if (const size_t eq = a.find('='); a.rfind("--", 0) == 0 && eq != std::string::npos &&
+                                       flags_.count(a.substr(2, eq - 2))) {
+      error_ = "option " + a.substr(0, eq) + " takes no value";
+      return false;
     }
   }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& e) {
+    std::string extra = e.what();
+    const size_t dash = extra.find('-');
+    const std::string arg = dash == std::string::npos ? extra : extra.substr(dash);
+    error_ = "unknown option " + arg.substr(0, arg.find_first_of(" =]"));
+    return false;
+  } catch (const CLI::ArgumentMismatch& e) {
+    const std::string what = e.what();  // "-o: 1 required TEXT missing"
+    error_ = "option " + what.substr(0, what.find(':')) + " needs a value";
+    return false;
+  } catch (const CLI::ParseError& e) {
+    error_ = e.what();
+    return false;
+  }
+  for (const auto& [k, vs] : values)
+    for (const auto& v : vs) values_.emplace(k, v);
+  for (const auto& [k, n] : counts)
+    if (n > 0) values_.emplace(k, "1");
   return true;
 }
 

@@ -1,5 +1,5 @@
-// A small, strict argument parser for the subcommands: --key value, --key=value, --flag and
-// positionals; unknown options are errors naming the option.
+// The subcommands' view of their command line, parsed by CLI11 (args.cc): --key value,
+// --key=value, -k value, --flag and positionals; unknown options are errors naming the option.
 #pragma once
 #include <map>
 #include <optional>
