@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+include(cmake/ccache.cmake)
+
 option(GAZEFLOW_NATIVE "Tune the CPU kernels for this machine (-march=native)" ON)
 option(GAZEFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAZEFLOW_BUILD_PERF "Build the Google Benchmark programs" ON)

@@ -1,7 +1,8 @@
-// JSON writer and recursive-descent reader (RFC 8259 subset: no surrogate-pair decoding
-// beyond passing \u escapes through as UTF-8 of the code unit).
+// JsonWriter builds an nlohmann::ordered_json (members in the order written) and dumps it;
+// the reader is a SAX handler that fills json::Value directly, with a depth limit.
 #include "host/io/json.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
@@ -9,123 +10,112 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 namespace gazeflow::json {
 
-std::string quote(std::string_view s) {
-  std::string o = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\r': o += "\\r"; break;
-      case '\t': o += "\\t"; break;
-      case '\b': o += "\\b"; break;
-      case '\f': o += "\\f"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          o += buf;
-        } else {
-          o += static_cast<char>(c);
-        }
+using Ordered = nlohmann::ordered_json;
+
+struct JsonWriter::Tree {
+  int indent;
+  Ordered root;
+  std::vector<Ordered*> open;  // containers not yet ended, innermost last
+  std::string key;
+  bool after_key = false;
+
+  // Adds v where the writer stands and returns it (for begin_*). Pointers to open containers
+  // stay valid: only the innermost one grows while it is open.
+  Ordered* put(Ordered v) {
+    if (open.empty()) {
+      root = std::move(v);
+      return &root;
     }
+    Ordered& top = *open.back();
+    if (top.is_object()) {
+      assert(after_key);  // object members need key() first
+      after_key = false;
+      Ordered& slot = top[key];
+      slot = std::move(v);
+      return &slot;
+    }
+    top.push_back(std::move(v));
+    return &top.back();
   }
-  return o + "\"";
-}
+};
 
-void JsonWriter::newline() {
-  if (indent_ <= 0) return;
-  out_ += '\n';
-  out_.append(stack_.size() * indent_, ' ');
-}
-
-void JsonWriter::before_value() {
-  if (after_key_) {
-    after_key_ = false;
-    return;
-  }
-  assert(stack_.empty() || !stack_.back().object);  // object members need key() first
-  if (!stack_.empty()) {
-    if (stack_.back().count++ > 0) out_ += ',';
-    newline();
-  }
-}
+JsonWriter::JsonWriter(int indent) : t_(std::make_unique<Tree>()) { t_->indent = indent; }
+JsonWriter::~JsonWriter() = default;
+JsonWriter::JsonWriter(JsonWriter&&) noexcept = default;
+JsonWriter& JsonWriter::operator=(JsonWriter&&) noexcept = default;
 
 JsonWriter& JsonWriter::begin_object() {
-  before_value();
-  out_ += '{';
-  stack_.push_back({true});
+  t_->open.push_back(t_->put(Ordered::object()));
   return *this;
 }
 
 JsonWriter& JsonWriter::end_object() {
-  assert(!stack_.empty() && stack_.back().object && !after_key_);
-  const bool empty = stack_.back().count == 0;
-  stack_.pop_back();
-  if (!empty) newline();
-  out_ += '}';
+  assert(!t_->open.empty() && t_->open.back()->is_object() && !t_->after_key);
+  t_->open.pop_back();
   return *this;
 }
 
 JsonWriter& JsonWriter::begin_array() {
-  before_value();
-  out_ += '[';
-  stack_.push_back({false});
+  t_->open.push_back(t_->put(Ordered::array()));
   return *this;
 }
 
 JsonWriter& JsonWriter::end_array() {
-  assert(!stack_.empty() && !stack_.back().object);
-  const bool empty = stack_.back().count == 0;
-  stack_.pop_back();
-  if (!empty) newline();
-  out_ += ']';
+  assert(!t_->open.empty() && t_->open.back()->is_array());
+  t_->open.pop_back();
   return *this;
 }
 
 JsonWriter& JsonWriter::key(std::string_view k) {
-  assert(!stack_.empty() && stack_.back().object && !after_key_);
-  if (stack_.back().count++ > 0) out_ += ',';
-  newline();
-  out_ += quote(k);
-  out_ += indent_ > 0 ? ": " : ":";
-  after_key_ = true;
+  assert(!t_->open.empty() && t_->open.back()->is_object() && !t_->after_key);
+  t_->key.assign(k);
+  t_->after_key = true;
   return *this;
 }
 
 JsonWriter& JsonWriter::value(double v) {
   if (!std::isfinite(v)) return null();
-  before_value();
+  // 10 significant digits: far below any measurement's noise, and the files stay readable
+  // (dump() writes the shortest text that reads back as the rounded double).
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);  // %g never prints a bare "." or "inf" here
-  out_ += buf;
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  t_->put(std::strtod(buf, nullptr));
   return *this;
 }
 
 JsonWriter& JsonWriter::value(int64_t v) {
-  before_value();
-  out_ += std::to_string(v);
+  t_->put(v);
   return *this;
 }
 
 JsonWriter& JsonWriter::value(bool v) {
-  before_value();
-  out_ += v ? "true" : "false";
+  t_->put(v);
   return *this;
 }
 
 JsonWriter& JsonWriter::value(std::string_view v) {
-  before_value();
-  out_ += quote(v);
+  t_->put(std::string(v));
   return *this;
 }
 
 JsonWriter& JsonWriter::null() {
-  before_value();
-  out_ += "null";
+  t_->put(nullptr);
   return *this;
+}
+
+std::string JsonWriter::str() const {
+  assert(t_->open.empty());
+  return t_->root.dump(t_->indent > 0 ? t_->indent : -1, ' ', false,
+                       Ordered::error_handler_t::replace) +
+         "\n";
+}
+
+std::string quote(std::string_view s) {
+  return Ordered(std::string(s)).dump(-1, ' ', false, Ordered::error_handler_t::replace);
 }
 
 const Value* Value::find(const std::string& k) const {
@@ -136,177 +126,146 @@ const Value* Value::find(const std::string& k) const {
 
 namespace {
 
-constexpr int kMaxDepth = 200;  // keeps a hostile file from overflowing the stack
+constexpr int kMaxDepth = 200;  // Value's destructor recurses: a hostile file must not nest deeper
 
-class Parser {
+// Offset of the bracket that opens level `depth` (1-based), skipping strings; the SAX
+// interface reports no position outside parse_error.
+size_t offset_of_depth(std::string_view t, int depth) {
+  int d = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++d == depth) return i;
+    } else if (c == ']' || c == '}') {
+      --d;
+    }
+  }
+  return t.size();
+}
+
+class ValueBuilder : public nlohmann::json_sax<nlohmann::json> {
  public:
-  explicit Parser(std::string_view t) : t_(t) {}
+  ValueBuilder(std::string_view text, Value* root) : text_(text), root_(root) {}
 
-  Status document(Value* v) {
-    Status s = value(v, 0);
-    if (!s) return s;
-    skip_ws();
-    if (i_ != t_.size()) return fail("trailing characters after the document");
-    return Status::Ok();
-  }
+  const std::string& error() const { return error_; }
 
- private:
-  Status fail(const std::string& what) const {
-    return Status::Error("JSON error at byte " + std::to_string(i_) + ": " + what);
+  bool null() override { return put(Value()) != nullptr; }
+  bool boolean(bool b) override {
+    Value v;
+    v.type = Value::Type::kBool;
+    v.boolean = b;
+    return put(std::move(v)) != nullptr;
   }
-  void skip_ws() {
-    while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r'))
-      ++i_;
+  bool number_integer(number_integer_t n) override { return number(static_cast<double>(n)); }
+  bool number_unsigned(number_unsigned_t n) override { return number(static_cast<double>(n)); }
+  // Overflowing numbers (1e999) never get here: the parser reports them as errors.
+  bool number_float(number_float_t n, const string_t&) override { return number(n); }
+  bool string(string_t& s) override {
+    Value v;
+    v.type = Value::Type::kString;
+    v.string = std::move(s);
+    return put(std::move(v)) != nullptr;
   }
-  bool literal(std::string_view w) {
-    if (t_.substr(i_, w.size()) != w) return false;
-    i_ += w.size();
+  bool binary(binary_t&) override { return false; }  // only CBOR & co. have binary values
+  bool start_object(std::size_t) override { return open(Value::Type::kObject); }
+  bool key(string_t& k) override {
+    key_ = std::move(k);
+    return true;
+  }
+  bool end_object() override {
+    open_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override { return open(Value::Type::kArray); }
+  bool end_array() override {
+    open_.pop_back();
     return true;
   }
 
-  Status value(Value* v, int depth) {
-    if (depth > kMaxDepth) return fail("nesting too deep");
-    skip_ws();
-    if (i_ >= t_.size()) return fail("unexpected end of input");
-    const char c = t_[i_];
-    if (c == '{') return object(v, depth);
-    if (c == '[') return array(v, depth);
-    if (c == '"') {
-      v->type = Value::Type::kString;
-      return string(&v->string);
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) override {
+    // position counts the characters read, the bad one included; nlohmann's what() reads
+    // "[json.exception.parse_error.101] parse error at line 1, column 13: syntax error ...".
+    // Its line and column are those after the last character read (a newline gives
+    // "line 4, column 0"), so they are counted here from the offset instead.
+    std::string what = ex.what();
+    if (size_t p = what.find("] "); p != std::string::npos) what.erase(0, p + 2);
+    if (what.rfind("parse error at ", 0) == 0) {
+      const size_t colon = what.find(": ");
+      what.erase(0, colon == std::string::npos ? what.size() : colon + 2);
     }
-    if (literal("true")) { v->type = Value::Type::kBool; v->boolean = true; return Status::Ok(); }
-    if (literal("false")) { v->type = Value::Type::kBool; v->boolean = false; return Status::Ok(); }
-    if (literal("null")) { v->type = Value::Type::kNull; return Status::Ok(); }
-    return number(v);
+    fail(std::min(position > 0 ? position - 1 : 0, text_.size()), what);
+    return false;
   }
 
-  Status number(Value* v) {
-    const size_t start = i_;
-    if (i_ < t_.size() && t_[i_] == '-') ++i_;
-    auto digits = [&] {
-      size_t n = 0;
-      while (i_ < t_.size() && t_[i_] >= '0' && t_[i_] <= '9') ++i_, ++n;
-      return n;
-    };
-    if (digits() == 0) { i_ = start; return fail("expected a value"); }
-    if (i_ < t_.size() && t_[i_] == '.' && (++i_, digits() == 0)) return fail("bad number");
-    if (i_ < t_.size() && (t_[i_] == 'e' || t_[i_] == 'E')) {
-      ++i_;
-      if (i_ < t_.size() && (t_[i_] == '+' || t_[i_] == '-')) ++i_;
-      if (digits() == 0) return fail("bad number exponent");
-    }
-    v->type = Value::Type::kNumber;
-    v->number = std::strtod(std::string(t_.substr(start, i_ - start)).c_str(), nullptr);
-    // 1e999 is valid JSON but no double: strtod makes it inf, which is no measurement (and
-    // what JsonWriter writes as null).
-    if (!std::isfinite(v->number)) {
-      i_ = start;
-      return fail("number out of range");
-    }
-    return Status::Ok();
+ private:
+  void fail(size_t byte, const std::string& what) {
+    const std::string_view before = text_.substr(0, byte);
+    const size_t line = 1 + std::count(before.begin(), before.end(), '\n');
+    const size_t nl = before.rfind('\n');
+    const size_t column = byte - (nl == std::string_view::npos ? 0 : nl + 1) + 1;
+    error_ = "JSON error at byte " + std::to_string(byte) + " (line " + std::to_string(line) +
+             ", column " + std::to_string(column) + "): " + what;
   }
 
-  Status string(std::string* s) {
-    ++i_;  // opening quote
-    s->clear();
-    while (i_ < t_.size()) {
-      const char c = t_[i_++];
-      if (c == '"') return Status::Ok();
-      if (static_cast<unsigned char>(c) < 0x20) return fail("control character in string");
-      if (c != '\\') { *s += c; continue; }
-      if (i_ >= t_.size()) break;
-      const char e = t_[i_++];
-      switch (e) {
-        case '"': *s += '"'; break;
-        case '\\': *s += '\\'; break;
-        case '/': *s += '/'; break;
-        case 'b': *s += '\b'; break;
-        case 'f': *s += '\f'; break;
-        case 'n': *s += '\n'; break;
-        case 'r': *s += '\r'; break;
-        case 't': *s += '\t'; break;
-        case 'u': {
-          if (i_ + 4 > t_.size()) return fail("short \\u escape");
-          // Exactly four hex digits (strtoul would also take a sign, spaces or "0x").
-          unsigned long cp = 0;
-          for (int k = 0; k < 4; ++k) {
-            const char h = t_[i_ + k];
-            const int d = h >= '0' && h <= '9'   ? h - '0'
-                          : h >= 'a' && h <= 'f' ? h - 'a' + 10
-                          : h >= 'A' && h <= 'F' ? h - 'A' + 10
-                                                 : -1;
-            if (d < 0) return fail("bad \\u escape");
-            cp = cp * 16 + static_cast<unsigned long>(d);
-          }
-          i_ += 4;
-          if (cp < 0x80) {
-            *s += static_cast<char>(cp);
-          } else if (cp < 0x800) {
-            *s += static_cast<char>(0xC0 | (cp >> 6));
-            *s += static_cast<char>(0x80 | (cp & 0x3F));
-          } else {
-            *s += static_cast<char>(0xE0 | (cp >> 12));
-            *s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-            *s += static_cast<char>(0x80 | (cp & 0x3F));
-          }
-          break;
-        }
-        default: return fail("bad escape in string");
-      }
-    }
-    return fail("unterminated string");
+  bool number(double n) {
+    Value v;
+    v.type = Value::Type::kNumber;
+    v.number = n;
+    return put(std::move(v)) != nullptr;
   }
 
-  Status array(Value* v, int depth) {
-    ++i_;
-    v->type = Value::Type::kArray;
-    skip_ws();
-    if (i_ < t_.size() && t_[i_] == ']') { ++i_; return Status::Ok(); }
-    while (true) {
-      v->array.emplace_back();
-      Status s = value(&v->array.back(), depth + 1);
-      if (!s) return s;
-      skip_ws();
-      if (i_ < t_.size() && t_[i_] == ',') { ++i_; continue; }
-      if (i_ < t_.size() && t_[i_] == ']') { ++i_; return Status::Ok(); }
-      return fail("expected ',' or ']'");
+  bool open(Value::Type type) {
+    if (static_cast<int>(open_.size()) >= kMaxDepth) {
+      fail(offset_of_depth(text_, kMaxDepth + 1),
+           "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+      return false;
     }
+    Value v;
+    v.type = type;
+    Value* slot = put(std::move(v));
+    open_.push_back(slot);
+    return true;
   }
 
-  Status object(Value* v, int depth) {
-    ++i_;
-    v->type = Value::Type::kObject;
-    skip_ws();
-    if (i_ < t_.size() && t_[i_] == '}') { ++i_; return Status::Ok(); }
-    while (true) {
-      skip_ws();
-      if (i_ >= t_.size() || t_[i_] != '"') return fail("expected a string key");
-      std::string k;
-      Status s = string(&k);
-      if (!s) return s;
-      skip_ws();
-      if (i_ >= t_.size() || t_[i_] != ':') return fail("expected ':'");
-      ++i_;
-      Value member;
-      if (!(s = value(&member, depth + 1))) return s;
-      v->object[k] = std::move(member);
-      skip_ws();
-      if (i_ < t_.size() && t_[i_] == ',') { ++i_; continue; }
-      if (i_ < t_.size() && t_[i_] == '}') { ++i_; return Status::Ok(); }
-      return fail("expected ',' or '}'");
+  // Pointers in open_ stay valid: only the innermost container grows while it is open.
+  Value* put(Value v) {
+    if (open_.empty()) {
+      *root_ = std::move(v);
+      return root_;
     }
+    Value& top = *open_.back();
+    if (top.type == Value::Type::kObject) {
+      Value& slot = top.object[key_];
+      slot = std::move(v);
+      return &slot;
+    }
+    top.array.push_back(std::move(v));
+    return &top.array.back();
   }
 
-  std::string_view t_;
-  size_t i_ = 0;
+  std::string_view text_;
+  Value* root_;
+  std::vector<Value*> open_;
+  std::string key_;
+  std::string error_;
 };
 
 }  // namespace
 
 Status parse(std::string_view text, Value* out) {
   *out = Value();
-  return Parser(text).document(out);
+  ValueBuilder builder(text, out);
+  if (nlohmann::json::sax_parse(text, &builder)) return Status::Ok();
+  *out = Value();
+  return Status::Error(builder.error().empty() ? "JSON error at byte 0: not parsed"
+                                               : builder.error());
 }
 
 Status parse_file(const std::string& path, Value* out) {

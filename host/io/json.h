@@ -1,8 +1,9 @@
-// A tiny JSON writer (objects, arrays, numbers, strings; NaN/inf written as null) and a
-// minimal reader, for summary.json and eval.json.
+// summary.json and eval.json: a streaming writer and a reader into a plain value tree, both on
+// nlohmann-json (numbers to 10 significant digits, NaN/inf written as null).
 #pragma once
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,13 +12,16 @@
 
 namespace gazeflow::json {
 
-// Streaming writer that inserts commas, colons and indentation itself:
+// Streaming writer; commas, colons and indentation come from nlohmann-json's dump():
 //   JsonWriter w; w.begin_object().key("init_frame").value(12).end_object(); w.str();
 // Misuse (a value without a key inside an object, unbalanced ends) is a programming error
 // and is caught by assertions in debug builds.
 class JsonWriter {
  public:
-  explicit JsonWriter(int indent = 2) : indent_(indent) {}
+  explicit JsonWriter(int indent = 2);  // indent <= 0: one line
+  ~JsonWriter();
+  JsonWriter(JsonWriter&&) noexcept;
+  JsonWriter& operator=(JsonWriter&&) noexcept;
 
   JsonWriter& begin_object();
   JsonWriter& end_object();
@@ -32,20 +36,13 @@ class JsonWriter {
   JsonWriter& value(const char* v) { return value(std::string_view(v)); }
   JsonWriter& null();
 
-  // The document so far (complete once every begin_* has its end_*), newline-terminated.
-  std::string str() const { return out_ + "\n"; }
+  // The document (complete once every begin_* has its end_*), newline-terminated. Bytes that
+  // are not UTF-8 come out as U+FFFD, so the file is always valid JSON.
+  std::string str() const;
 
  private:
-  void before_value();
-  void newline();
-  struct Level {
-    bool object;
-    int count = 0;
-  };
-  int indent_;
-  std::string out_;
-  std::vector<Level> stack_;
-  bool after_key_ = false;
+  struct Tree;  // keeps <nlohmann/json.hpp> out of this header's many includers
+  std::unique_ptr<Tree> t_;
 };
 
 // String with JSON escaping (quotes included).
@@ -68,7 +65,8 @@ struct Value {
   const Value* find(const std::string& k) const;
 };
 
-// Parses a whole document; the error names the byte offset of the problem.
+// Parses a whole document (RFC 8259; numbers that overflow a double and nesting deeper than
+// 200 levels are errors). The error starts "JSON error at byte N" (0-based offset).
 Status parse(std::string_view text, Value* out);
 // Reads and parses a file; errors start with the path.
 Status parse_file(const std::string& path, Value* out);

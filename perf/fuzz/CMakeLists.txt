@@ -18,6 +18,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 get_filename_component(GAZEFLOW_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+include(${GAZEFLOW_ROOT}/cmake/ccache.cmake)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
@@ -32,6 +33,7 @@ add_link_options(${GAZEFLOW_FUZZ_SANITIZERS})
 # The parsers (all of host/io: a static library, so only what a fuzzer calls is linked) and the
 # little of engine/ they need, coverage-instrumented for libFuzzer.
 find_package(PNG REQUIRED)
+find_package(nlohmann_json REQUIRED)  # host/io/json.cc
 file(GLOB io_sources CONFIGURE_DEPENDS ${GAZEFLOW_ROOT}/host/io/*.cc)
 add_library(gazeflow_fuzz_parsers STATIC ${io_sources}
   ${GAZEFLOW_ROOT}/engine/analytics/task_timeline.cc
@@ -40,7 +42,8 @@ add_library(gazeflow_fuzz_parsers STATIC ${io_sources}
 target_compile_options(gazeflow_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(gazeflow_fuzz_parsers PUBLIC ${GAZEFLOW_ROOT})
 target_link_libraries(gazeflow_fuzz_parsers PUBLIC
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PNG::PNG)
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PNG::PNG
+  nlohmann_json::nlohmann_json)
 
 # One fuzzer per <name>_fuzz.cc; its seeds are corpus/<name>/, its dictionary <name>.dict.
 file(GLOB fuzz_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cc)

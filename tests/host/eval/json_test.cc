@@ -69,10 +69,42 @@ TEST(JsonReader, ErrorsNameTheOffset) {
   EXPECT_NE(s.message().find("byte 12"), std::string::npos) << s.message();
 }
 
+TEST(JsonReader, ErrorsNameLineAndColumnAndWhy) {
+  Value v;
+  const Status s = parse("{\n  \"a\": 1,\n  \"b\": tru\n}", &v);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("byte 22 (line 3, column 11)"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("invalid literal"), std::string::npos) << s.message();
+  EXPECT_TRUE(v.is_null());  // nothing half-parsed is left behind
+}
+
+TEST(JsonReader, OverflowingNumbersAndBadUnicodeAreErrors) {
+  Value v;
+  EXPECT_FALSE(parse("[1e999]", &v).ok());
+  EXPECT_FALSE(parse("\"\\ud800\"", &v).ok());  // a lone surrogate
+  EXPECT_FALSE(parse("\"\xff\"", &v).ok());        // not UTF-8
+  ASSERT_TRUE(parse("\"\\ud83d\\ude00\"", &v).ok());  // a surrogate pair
+  EXPECT_EQ(v.string, "\xf0\x9f\x98\x80");
+  ASSERT_TRUE(parse("18446744073709551615", &v).ok());
+  EXPECT_DOUBLE_EQ(v.number, 18446744073709551615.0);
+}
+
 TEST(JsonReader, DeepNestingIsRejectedNotCrashing) {
   const std::string deep(100000, '[');
   Value v;
-  EXPECT_FALSE(parse(deep, &v).ok());
+  const Status s = parse(deep, &v);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("byte 200 (line 1, column 201): nesting deeper than 200"), std::string::npos)
+      << s.message();
+  const std::string ok = std::string(199, '[') + std::string(199, ']');
+  EXPECT_TRUE(parse(" {\"[\": " + ok + "}", &v).ok());
+}
+
+TEST(JsonWriter, NumbersKeepTenDigitsAndReadBack) {
+  JsonWriter w(0);
+  w.begin_array().value(1.0 / 3).value(12.0).value(int64_t{1} << 53).value(1e-5).end_array();
+  EXPECT_EQ(w.str(), "[0.3333333333,12.0,9007199254740992,1e-05]\n");
+  EXPECT_EQ(quote("\xff"), "\"\xef\xbf\xbd\"");  // not UTF-8: U+FFFD, still valid JSON
 }
 
 TEST(JsonReader, MissingFileNamesThePath) {
