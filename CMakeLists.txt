@@ -15,6 +15,15 @@ include(cmake/ccache.cmake)
 option(GAZEFLOW_NATIVE "Tune the CPU kernels for this machine (-march=native)" ON)
 option(GAZEFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAZEFLOW_BUILD_PERF "Build the Google Benchmark programs" ON)
+option(GAZEFLOW_BUILD_PYTHON "Build the Python module (pybind11; docs/python.md)" ON)
+# -fPIC everywhere: the Python module links the static libraries into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(GAZEFLOW_BUILD_PYTHON)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, not a pyenv or venv python in PATH
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+endif()
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d objdetect features2d)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -350,7 +350,15 @@ struct Session {
         std::lock_guard<std::mutex> lock(feed_mutex);
         --feed_out;
       }
-      pull_feed();
+      // Not pull_feed() here: the next frame would be spawned on this worker's own deque,
+      // which TBB runs (LIFO) before anything else, so the rigs already on the workers kept
+      // every core and the others starved (bench_live, 4 rigs on 2 cores: two at 11 fps, two
+      // at 0.1 fps). Enqueued tasks are served first-in first-out across the rigs.
+      impl.g.reserve_wait();  // the graph is not done while the task waits
+      tbb::this_task_arena::enqueue([this] {
+        pull_feed();
+        impl.g.release_wait();
+      });
     }
     return flow::continue_msg();
   }

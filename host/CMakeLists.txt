@@ -1,7 +1,7 @@
 # The gazeflow executable and its I/O. host/cli/*.cc are subcommands that register
 # themselves, so they are compiled into the executable (not a static library).
 file(GLOB_RECURSE host_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(FILTER host_sources EXCLUDE REGEX "/host/(main\\.cc|cli/)")
+list(FILTER host_sources EXCLUDE REGEX "/host/(main\\.cc|cli/|python/)")
 # libpng directly for PNG frames: errors as Status values instead of its stderr lines.
 find_package(PNG REQUIRED)
 # Eclipse Mosquitto's client library for the live MQTT output (host/live).
@@ -62,3 +62,18 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(gazeflow main.cc ${cli_sources})
 target_link_libraries(gazeflow PRIVATE gazeflow_host)
 set_target_properties(gazeflow PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python module (host/python, docs/python.md): _gazeflow (pybind11) and the package around
+# it in build/python/gazeflow, for Debian's python3 (python3-numpy, python3-pandas); the
+# static libraries above are position-independent for it (CMAKE_POSITION_INDEPENDENT_CODE).
+if(GAZEFLOW_BUILD_PYTHON)
+  find_package(pybind11 CONFIG REQUIRED)
+  set(py_pkg ${CMAKE_BINARY_DIR}/python/gazeflow)
+  pybind11_add_module(_gazeflow ${CMAKE_CURRENT_SOURCE_DIR}/python/module.cc)
+  target_link_libraries(_gazeflow PRIVATE gazeflow_host)
+  set_target_properties(_gazeflow PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${py_pkg})
+  add_custom_command(TARGET _gazeflow POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different
+            ${CMAKE_CURRENT_SOURCE_DIR}/python/gazeflow/__init__.py ${py_pkg}/__init__.py
+    VERBATIM)
+endif()

@@ -312,7 +312,7 @@ void bench_pipeline(benchmark::State& state, Backend backend, int sessions, bool
   for (auto _ : state) {
     std::vector<SessionJob> jobs;
     for (int i = 0; i < sessions; ++i)
-      jobs.push_back({dir, (g_tmp / ("out_" + name + "_" + std::to_string(i))).string()});
+      jobs.push_back({dir, (g_tmp / ("out_" + name + "_" + std::to_string(i))).string(), ""});
     RunOptions o;
     o.backend = backend;
     o.jobs = sessions;

@@ -43,3 +43,13 @@ foreach(d ${test_dirs})
   gtest_discover_tests(${exe} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                        DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200)
 endforeach()
+
+# The Python module's tests (pytest), on Debian's python3 with build/python first in the path.
+if(GAZEFLOW_BUILD_PYTHON)
+  add_test(NAME python.gazeflow
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/host/python/test_gazeflow.py)
+  set_tests_properties(python.gazeflow PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAZEFLOW_BINARY=$<TARGET_FILE:gazeflow>;PYTHONDONTWRITEBYTECODE=1")
+  add_dependencies(tests_host_run _gazeflow)
+endif()

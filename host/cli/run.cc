@@ -38,6 +38,8 @@ const char* const kUsage =
     "                         for the per-task statistics; a bad file is an error (exit 1)\n"
     "  --ba on|off            bundle adjustment of the model off the frame path (§5.4.2,\n"
     "                         default on)\n"
+    "  --export openface      also OUT/openface.csv: the rows in OpenFace 2.x's columns and\n"
+    "                         conventions, for OpenFace users' scripts (docs/openface.md)\n"
     "  --allow-gaps           frames missing in the session's folders (in one camera or\n"
     "                         both) get rows with success 0 instead of being an error\n"
     "  --verbose              let OpenCV and the image codecs log to stderr\n"

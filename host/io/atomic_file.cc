@@ -1,6 +1,8 @@
 // Temp-file-and-rename writer.
 #include "host/io/atomic_file.h"
 
+#include <filesystem>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -37,6 +39,16 @@ Status write_file_atomic(const std::string& path, const std::string& contents) {
   if (!f.is_open()) return Status::Error(path + ": cannot open for writing");
   f.stream() << contents;
   return f.commit();
+}
+
+Status replace_directory(const std::string& from, const std::string& to) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(to, ec)) fs::remove_all(to, ec);
+  if (ec) return Status::Error(to + ": cannot remove the earlier output: " + ec.message());
+  fs::rename(from, to, ec);
+  if (ec) return Status::Error(to + ": cannot move " + from + " there: " + ec.message());
+  return Status::Ok();
 }
 
 }  // namespace gazeflow

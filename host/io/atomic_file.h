@@ -29,4 +29,8 @@ class AtomicFile {
 // Convenience: writes `contents` to `path` atomically.
 Status write_file_atomic(const std::string& path, const std::string& contents);
 
+// Moves directory `from` to `to` (same file system), replacing `to` and whatever it holds.
+// `to` is absent only between the removal and the rename.
+Status replace_directory(const std::string& from, const std::string& to);
+
 }  // namespace gazeflow

@@ -61,6 +61,7 @@ struct Value {
   bool is_null() const { return type == Type::kNull; }
   bool is_number() const { return type == Type::kNumber; }
   bool is_object() const { return type == Type::kObject; }
+  bool operator==(const Value&) const = default;  // same type and content, recursively
   // Member of an object, or nullptr when absent or when this is not an object.
   const Value* find(const std::string& k) const;
 };

@@ -7,6 +7,7 @@ inline constexpr const char* kPoses = "poses.csv";
 inline constexpr const char* kEvents = "events.csv";
 inline constexpr const char* kSummary = "summary.json";  // written last: the run is complete
 inline constexpr const char* kEval = "eval.json";        // `gazeflow eval`
+inline constexpr const char* kOpenFace = "openface.csv"; // --export openface
 // Present while a run writes into the directory (and left behind by a killed one).
 inline constexpr const char* kRunMarker = ".gazeflow-run";
 

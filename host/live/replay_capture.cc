@@ -61,9 +61,11 @@ void ReplayCapture::loop(Deliver deliver, End end) {
       std::unique_lock<std::mutex> lock(mutex_);
       if (wake_.wait_until(lock, due, [this] { return stopping_; })) break;
     }
-    // A camera does not wait for its reader: ticks already past are frames that are gone.
+    // A camera does not wait for its reader: ticks already past are frames that are gone
+    // (unless late=wait asks for every frame).
     const double elapsed = std::chrono::duration<double>(LiveClock::now() - t0).count();
-    if (const int64_t now_k = static_cast<int64_t>(std::floor(elapsed * fps)); now_k > k) {
+    if (const int64_t now_k = static_cast<int64_t>(std::floor(elapsed * fps));
+        now_k > k && !spec_.wait_when_late) {
       if (last >= 0 && now_k >= last) break;
       k = now_k;
     }

@@ -52,6 +52,10 @@ Status replay_param(const std::string& arg, const std::string& key, const std::s
   } else if (key == "fps") {
     if (!to_double(value, &d) || d <= 0 || d > 1000) return bad(arg, "fps must be in (0, 1000]");
     r->fps = d;
+  } else if (key == "late") {
+    if (value != "skip" && value != "wait")
+      return bad(arg, "late must be skip or wait (got '" + value + "')");
+    r->wait_when_late = value == "wait";
   } else if (key == "credentials") {
     r->credentials = value;
   } else {

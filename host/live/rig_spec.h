@@ -29,6 +29,11 @@ struct RigSpec {
   // kSim and kReplay: the frame rate played at (0: the recording's); the motion plays slower
   // or faster accordingly (load tests: which rate a machine sustains).
   double fps = 0;
+  // kSim and kReplay: when the replay thread wakes up late (a loaded machine), false: the
+  // ticks already past are lost, as a camera's frames would be (late=skip, the default);
+  // true: every frame still comes, late (late=wait: a replay that loses nothing, so its
+  // results equal an offline run's).
+  bool wait_when_late = false;
 
   // kCameras: cv::VideoCapture sources (a V4L2 device number, a video file, a GStreamer
   // pipeline or a stream URL), the calibration (rig.yml), and how far apart in time two

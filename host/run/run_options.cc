@@ -39,7 +39,7 @@ Status RunOptions::Check() const {
 const std::vector<std::string>& run_option_names() {
   static const std::vector<std::string> names{"backend",   "pose",      "max-frames", "seed",
                                               "in-flight", "reregister", "extension", "ba",
-                                              "gaze",      "tasks"};
+                                              "gaze",      "tasks",     "export"};
   return names;
 }
 
@@ -96,6 +96,10 @@ Status parse_run_options(const std::function<std::optional<std::string>(const st
     o.tasks_file = *v;
   }
   o.allow_gaps = get("allow-gaps").has_value();
+  if (auto v = get("export")) {
+    if (*v != "openface") return Status::Error("--export must be openface (got '" + *v + "')");
+    o.export_openface = true;
+  }
   if (auto v = get("j")) {
     if (!parse_int(*v, 1, 4096, &n))
       return Status::Error("-j must be a positive integer (got '" + *v + "')");

@@ -36,6 +36,8 @@ struct RunOptions {
   // --allow-gaps: frames missing in a session folder become rows with success = 0 instead
   // of an error (docs/guarantees.md).
   bool allow_gaps = false;
+  // --export openface: OUT/openface.csv beside poses.csv (docs/openface.md).
+  bool export_openface = false;
 
   Status Check() const;
 };

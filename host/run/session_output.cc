@@ -48,7 +48,8 @@ void SessionOutput::release_marker() {
 }
 
 Status SessionOutput::open(const std::string& dir,
-                           const std::optional<AnalyticsSetup>& analytics, double fps) {
+                           const std::optional<AnalyticsSetup>& analytics, double fps,
+                           bool openface) {
   dir_ = dir;
   fps_ = fps > 0 ? fps : 30;
   std::error_code ec;
@@ -58,12 +59,15 @@ Status SessionOutput::open(const std::string& dir,
   if (Status s = take_marker(); !s.ok()) return s;
   // An earlier run's outputs never sit beside this run's: summary.json goes first, so that
   // from here on the directory reads as incomplete until commit().
-  for (const char* name : {output_files::kSummary, output_files::kEval, output_files::kEvents}) {
+  for (const char* name : {output_files::kSummary, output_files::kEval, output_files::kEvents,
+                           output_files::kOpenFace}) {
     const std::string p = dir + "/" + name;
     fs::remove(p, ec);
     if (ec) return Status::Error(p + ": cannot remove the earlier run's file: " + ec.message());
   }
   if (Status s = writer_.open(poses_path()); !s.ok()) return s;
+  if (openface)
+    if (Status s = openface_.open(openface_path()); !s.ok()) return s;
   analytics_.reset();
   if (!analytics) return Status::Ok();
   analytics_ = std::make_unique<SessionAnalytics>();
@@ -72,6 +76,8 @@ Status SessionOutput::open(const std::string& dir,
 
 Status SessionOutput::write_row(const PoseRow& row, bool success, bool processed) {
   if (Status s = writer_.write(row); !s.ok()) return s;
+  if (openface_.is_open())
+    if (Status s = openface_.write(row); !s.ok()) return s;
   if (on_row_) on_row_(row, processed);
   ++frames_;
   with_pose_ += success;
@@ -101,6 +107,10 @@ Status SessionOutput::finish() { return analytics_ ? analytics_->finish() : Stat
 
 Status SessionOutput::commit(const RunSummary& summary) {
   Status first = writer_.close();
+  if (openface_.is_open()) {
+    const Status e = openface_.close();
+    if (first.ok()) first = e;
+  }
   if (analytics_) {
     const Status e = analytics_->close();
     if (first.ok()) first = e;

@@ -13,6 +13,7 @@
 #include "engine/analytics/task_timeline.h"
 #include "engine/pipeline/frame_result.h"
 #include "host/io/output_files.h"
+#include "host/io/openface_csv.h"
 #include "host/io/poses_csv.h"
 #include "host/run/session_analytics.h"
 #include "host/run/summary.h"
@@ -37,8 +38,9 @@ class SessionOutput {
   // it), removes an earlier run's summary.json, eval.json and events.csv, and creates
   // poses.csv (and with `analytics` events.csv) with the header. `fps` times the rows of
   // missing frames. Errors name the path.
+  // With `openface`, openface.csv gets every row too (--export openface).
   Status open(const std::string& dir, const std::optional<AnalyticsSetup>& analytics = {},
-              double fps = 30);
+              double fps = 30, bool openface = false);
   // Appends r's row (and the events it completes). Rows must come in frame order (the
   // graph's sink guarantees it); frame numbers skipped since the last row (a session read
   // with --allow-gaps) get rows with success = 0 first.
@@ -54,6 +56,7 @@ class SessionOutput {
   std::string poses_path() const { return dir_ + "/" + output_files::kPoses; }
   std::string summary_path() const { return dir_ + "/" + output_files::kSummary; }
   std::string events_path() const { return dir_ + "/" + output_files::kEvents; }
+  std::string openface_path() const { return dir_ + "/" + output_files::kOpenFace; }
   std::string marker_path() const { return dir_ + "/" + output_files::kRunMarker; }
   // Null when the output runs no analytics.
   const SessionAnalytics* analytics() const { return analytics_.get(); }
@@ -83,6 +86,7 @@ class SessionOutput {
   int marker_fd_ = -1;
   bool committed_ = false;
   PosesWriter writer_;
+  OpenFaceWriter openface_;  // open with --export openface
   std::unique_ptr<SessionAnalytics> analytics_;
   std::function<void(const PoseRow&, bool)> on_row_;
   int frames_ = 0, with_pose_ = 0, missing_ = 0, last_frame_ = -1;

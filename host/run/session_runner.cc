@@ -9,6 +9,7 @@
 #include "graph/locked_kernel.h"
 #include "graph/session_graph.h"
 #include "graph/tracker_processor.h"
+#include "host/io/atomic_file.h"
 #include "host/io/session_reader.h"
 #include "host/io/session_fingerprint.h"
 #include "host/io/zones_yaml.h"
@@ -35,6 +36,7 @@ int severity(int code) {
 // Everything one running session needs, alive until its summary is written.
 struct Running {
   SessionReport* report = nullptr;
+  std::string final_dir;  // SessionJob::final_dir
   SessionReader reader;
   std::unique_ptr<ReaderSource> source;
   std::unique_ptr<TrackerProcessor> processor;
@@ -46,6 +48,7 @@ struct Running {
   Clock::time_point started, ended;
   bool has_started = false;
   Status end_status;
+  bool finalized = false;
 };
 
 }  // namespace
@@ -61,7 +64,7 @@ static Status session_zones(const std::string& session_dir, std::vector<Zone>* z
   return load_zones(path, zones);
 }
 
-static RunOptionsRecord options_record(const RunOptions& o) {
+RunOptionsRecord options_record(const RunOptions& o) {
   RunOptionsRecord r;
   r.backend = std::string(backend_name(o.backend));
   r.pose = pose_solver_name(o.pose_solver);
@@ -75,6 +78,7 @@ static RunOptionsRecord options_record(const RunOptions& o) {
   r.allow_gaps = o.allow_gaps;
   r.tasks_file = o.tasks_file;
   r.tasks_hash = o.tasks_hash;
+  r.export_format = o.export_openface ? "openface" : "";
   return r;
 }
 
@@ -109,6 +113,60 @@ void fill_tracking_summary(const TrackerStats& st, const SessionOutput& output,
   }
 }
 
+// Ends one session: releases its kernel slots, closes its glances and events, writes its
+// summary.json and, for a finished run with a final_dir, moves the output there. Called as
+// the session ends (so a batch killed later keeps it), or after the graph for a session the
+// graph never ended. `graph_status` is the graph's error, if any.
+static void finalize(Running& r, NccKernel& shared_kernel, const RunOptions& options,
+                     const KernelSet& kernels, const Status& graph_status) {
+  if (r.finalized) return;
+  r.finalized = true;
+  const Status released = r.processor->tracker().release(r.ncc ? *r.ncc : shared_kernel);
+  // The session is over however it ended: close its open glances and events.
+  const Status finished = r.output.finish();
+  SessionReport& rep = *r.report;
+  const TrackerStats st = r.processor->tracker().stats();
+  RunSummary& sum = rep.summary;
+  sum.session = rep.session_dir;
+  fill_tracking_summary(st, r.output, options, kernels, &sum);
+  sum.wall_s = r.has_started ? std::chrono::duration<double>(r.ended - r.started).count() : 0;
+  sum.fps = sum.wall_s > 0 ? sum.frames / sum.wall_s : 0;
+  if (!graph_status.ok() && r.end_status.ok()) r.end_status = graph_status;
+  if (!released.ok() && r.end_status.ok()) r.end_status = released;
+  if (!finished.ok() && r.end_status.ok()) r.end_status = finished;
+  if (!r.end_status.ok()) sum.error = r.end_status.message();
+  if (const int sig = interrupt_signal()) sum.interrupted = interrupt_signal_name(sig);
+
+  if (!sum.interrupted.empty()) {
+    rep.exit_code = 128 + interrupt_signal();
+    rep.message = rep.session_dir + ": interrupted by " + sum.interrupted + " after " +
+                  std::to_string(sum.frames) + " frames (summary.json says so)";
+  } else if (!sum.error.empty()) {
+    rep.exit_code = kExitBadInput;
+    rep.message = sum.error;
+  } else if (sum.init_frame < 0) {
+    rep.exit_code = kExitNoFace;
+    rep.message = rep.session_dir + ": no face found in " + std::to_string(sum.frames) +
+                  " frames (init_frame -1)";
+  }
+  // The session's first error is its message: a row that could not be written names
+  // poses.csv even when summary.json then fails on the same full disk.
+  if (Status s = r.output.commit(sum); !s.ok()) {
+    rep.exit_code = worse_exit(rep.exit_code, kExitBadInput);
+    if (rep.message.empty() || sum.error.empty()) rep.message = s.message();
+  }
+  rep.summary_written = r.output.committed();
+  const bool finished_run = rep.exit_code == kExitOk || rep.exit_code == kExitNoFace;
+  if (rep.summary_written && finished_run && !r.final_dir.empty()) {
+    if (Status s = replace_directory(rep.out_dir, r.final_dir); !s.ok()) {
+      rep.exit_code = kExitBadInput;
+      rep.message = s.message();
+    } else {
+      rep.out_dir = r.final_dir;
+    }
+  }
+}
+
 int worse_exit(int a, int b) { return severity(a) >= severity(b) ? a : b; }
 
 Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& options,
@@ -128,6 +186,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     rep.out_dir = jobs[i].out_dir;
     auto r = std::make_unique<Running>();
     r->report = &rep;
+    r->final_dir = jobs[i].final_dir;
     Status s = fingerprint_session(jobs[i].session_dir, &rep.summary.input);
     if (s.ok()) s = r->reader.open(jobs[i].session_dir, options.allow_gaps);
     // Chapter 6 classifies the gaze against the session's zones (or the default cabin).
@@ -144,7 +203,8 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     // Without the gaze stage there are no zones or eyes to analyse (docs/formats.md).
     std::optional<AnalyticsSetup> analytics;
     if (options.gaze) analytics = AnalyticsSetup{AnalyticsOptions{}, options.tasks};
-    if (s.ok()) s = r->output.open(jobs[i].out_dir, analytics, r->reader.rig().fps);
+    if (s.ok())
+      s = r->output.open(jobs[i].out_dir, analytics, r->reader.rig().fps, options.export_openface);
     if (!s.ok()) {
       rep.exit_code = kExitBadInput;
       rep.message = s.message();
@@ -171,9 +231,13 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
       if (progress) progress->update(r->progress_id, r->output.frames(), res.state);
       return s;
     };
-    spec.on_end = [r, progress](const Status& s) {
+    spec.on_end = [r, progress, &graph, &options, &kernels](const Status& s) {
       r->ended = Clock::now();
       r->end_status = s;
+      // Its last row is written: the session's outputs are final now, not at the batch's end.
+      // (A bundle adjustment still running counts only once applied, so the summary does
+      // not depend on when it finishes.)
+      finalize(*r, graph.shared_kernel(), options, kernels, Status::Ok());
       if (progress) progress->session_done(r->progress_id);
     };
     graph.add_session(std::move(spec));
@@ -183,44 +247,7 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
   if (progress) progress->finish();
   if (batch_stats) *batch_stats = graph.batch_stats();
 
-  for (auto& rp : running) {
-    Running& r = *rp;
-    const Status released = r.processor->tracker().release(r.ncc ? *r.ncc : *kernels.ncc);
-    // The session is over however it ended: close its open glances and events.
-    const Status finished = r.output.finish();
-    SessionReport& rep = *r.report;
-    const TrackerStats st = r.processor->tracker().stats();
-    RunSummary& sum = rep.summary;
-    sum.session = rep.session_dir;
-    fill_tracking_summary(st, r.output, options, kernels, &sum);
-    sum.wall_s = r.has_started ? std::chrono::duration<double>(r.ended - r.started).count() : 0;
-    sum.fps = sum.wall_s > 0 ? sum.frames / sum.wall_s : 0;
-    if (!graph_status.ok() && r.end_status.ok()) r.end_status = graph_status;
-    if (!released.ok() && r.end_status.ok()) r.end_status = released;
-    if (!finished.ok() && r.end_status.ok()) r.end_status = finished;
-    if (!r.end_status.ok()) sum.error = r.end_status.message();
-    if (const int sig = interrupt_signal()) sum.interrupted = interrupt_signal_name(sig);
-
-    if (!sum.interrupted.empty()) {
-      rep.exit_code = 128 + interrupt_signal();
-      rep.message = rep.session_dir + ": interrupted by " + sum.interrupted + " after " +
-                    std::to_string(sum.frames) + " frames (summary.json says so)";
-    } else if (!sum.error.empty()) {
-      rep.exit_code = kExitBadInput;
-      rep.message = sum.error;
-    } else if (sum.init_frame < 0) {
-      rep.exit_code = kExitNoFace;
-      rep.message = rep.session_dir + ": no face found in " + std::to_string(sum.frames) +
-                    " frames (init_frame -1)";
-    }
-    // The session's first error is its message: a row that could not be written names
-    // poses.csv even when summary.json then fails on the same full disk.
-    if (Status s = r.output.commit(sum); !s.ok()) {
-      rep.exit_code = worse_exit(rep.exit_code, kExitBadInput);
-      if (rep.message.empty() || sum.error.empty()) rep.message = s.message();
-    }
-    rep.summary_written = r.output.committed();
-  }
+  for (auto& rp : running) finalize(*rp, graph.shared_kernel(), options, kernels, graph_status);
   return graph_status;
 }
 

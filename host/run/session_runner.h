@@ -33,6 +33,10 @@ int worse_exit(int a, int b);
 struct SessionJob {
   std::string session_dir;
   std::string out_dir;
+  // Where a finished run (exit 0 or 3) is moved at its end, replacing what is there; empty:
+  // out_dir is final. `batch` writes into ROOT/.partial/NAME, so ROOT/NAME only ever holds
+  // finished runs.
+  std::string final_dir;
 };
 
 struct SessionReport {
@@ -42,6 +46,9 @@ struct SessionReport {
   bool summary_written = false;
   RunSummary summary;      // what summary.json holds (when the session ran)
 };
+
+// summary.json's "options" for these run options.
+RunOptionsRecord options_record(const RunOptions& o);
 
 class SessionOutput;
 // The summary.json fields that come from the tracker, the output and the options (not the

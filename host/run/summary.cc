@@ -7,18 +7,8 @@
 
 namespace gazeflow {
 
-std::string summary_json(const RunSummary& s) {
-  json::JsonWriter w;
+void write_options_json(json::JsonWriter& w, const RunOptionsRecord& o) {
   w.begin_object();
-  w.key("session").value(s.session);
-  w.key("input").begin_object();
-  w.key("fingerprint").value(s.input.hash);
-  w.key("rig_yml").value(s.input.rig_hash);
-  w.key("files").value(s.input.files);
-  w.key("bytes").value(s.input.bytes);
-  w.end_object();
-  const RunOptionsRecord& o = s.options;
-  w.key("options").begin_object();
   w.key("backend").value(o.backend);
   w.key("pose").value(o.pose);
   w.key("max_frames").value(o.max_frames);
@@ -31,7 +21,21 @@ std::string summary_json(const RunSummary& s) {
   w.key("allow_gaps").value(o.allow_gaps);
   w.key("tasks").value(o.tasks_file);
   w.key("tasks_hash").value(o.tasks_hash);
+  w.key("export").value(o.export_format);
   w.end_object();
+}
+
+std::string summary_json(const RunSummary& s) {
+  json::JsonWriter w;
+  w.begin_object();
+  w.key("session").value(s.session);
+  w.key("input").begin_object();
+  w.key("fingerprint").value(s.input.hash);
+  w.key("rig_yml").value(s.input.rig_hash);
+  w.key("files").value(s.input.files);
+  w.key("bytes").value(s.input.bytes);
+  w.end_object();
+  write_options_json(w.key("options"), s.options);
   w.key("init_frame").value(s.init_frame);
   w.key("frames").value(s.frames);
   w.key("frames_with_pose").value(s.frames_with_pose);

@@ -9,6 +9,7 @@
 
 #include "base/status.h"
 #include "engine/analytics/session_statistics.h"
+#include "host/io/json.h"
 #include "host/io/session_fingerprint.h"
 
 namespace gazeflow {
@@ -30,6 +31,7 @@ struct RunOptionsRecord {
   int64_t seed = 1;
   bool extension = true, ba = true, gaze = true, allow_gaps = false;
   std::string tasks_file, tasks_hash;  // --tasks and a hash of its bytes ("" without)
+  std::string export_format;           // --export: "openface" or ""
 };
 
 struct RunSummary {
@@ -65,6 +67,8 @@ struct RunSummary {
 };
 
 std::string summary_json(const RunSummary& s);
+// summary.json's "options" object, at w's position.
+void write_options_json(json::JsonWriter& w, const RunOptionsRecord& o);
 // Writes summary_json(s) to `path` atomically.
 Status write_summary(const std::string& path, const RunSummary& s);
 

@@ -34,6 +34,7 @@ add_link_options(${GAZEFLOW_FUZZ_SANITIZERS})
 # little of engine/ they need, coverage-instrumented for libFuzzer.
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)  # host/io/json.cc
+find_package(Eigen3 REQUIRED NO_MODULE)  # host/io/openface_csv.cc
 file(GLOB io_sources CONFIGURE_DEPENDS ${GAZEFLOW_ROOT}/host/io/*.cc)
 add_library(gazeflow_fuzz_parsers STATIC ${io_sources}
   ${GAZEFLOW_ROOT}/engine/analytics/task_timeline.cc
@@ -43,7 +44,7 @@ target_compile_options(gazeflow_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(gazeflow_fuzz_parsers PUBLIC ${GAZEFLOW_ROOT})
 target_link_libraries(gazeflow_fuzz_parsers PUBLIC
   opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PNG::PNG
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 # One fuzzer per <name>_fuzz.cc; its seeds are corpus/<name>/, its dictionary <name>.dict.
 file(GLOB fuzz_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cc)

@@ -27,9 +27,11 @@ TEST_F(LiveCommand, EveryRowAndEventOfEachRigArrivesInOrderAndEqualsTheOfflineRu
   Subscriber instructor(broker->port(), "", "instructor", "pi");
   ASSERT_TRUE(instructor.wait_subscribed());
   const fs::path out = root_ / "live_all";
-  // A queue as long as the recordings: nothing is dropped, so the results are the offline ones.
-  const Result r = gazeflow("live '" + std::string(kSimRig) + "&name=a&repeat=1' '" + session_ +
-                            "?name=b&repeat=1' -o " + out.string() + " --queue 1000" +
+  // A queue as long as the recordings: nothing is dropped; late=wait: a replay thread woken
+  // late by a loaded machine skips no frame. So the results are the offline ones.
+  const Result r = gazeflow("live '" + std::string(kSimRig) + "&name=a&repeat=1&late=wait' '" +
+                            session_ + "?name=b&repeat=1&late=wait' -o " + out.string() +
+                            " --queue 1000" +
                             mqtt_args(*broker));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* rig : {"a", "b"}) {

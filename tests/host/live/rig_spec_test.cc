@@ -21,9 +21,11 @@ TEST(RigSpec, SimUriTakesItsParameters) {
   EXPECT_EQ(r.name, "cab-2");
   EXPECT_EQ(r.stall_at_s, 1);
   EXPECT_EQ(r.stall_for_s, 2.5);
-  ASSERT_TRUE(parse_rig_spec("sim://night", 3, &r).ok());
+  EXPECT_FALSE(r.wait_when_late);
+  ASSERT_TRUE(parse_rig_spec("sim://night?late=wait", 3, &r).ok());
   EXPECT_EQ(r.name, "rig3");
   EXPECT_EQ(r.repeat, 0);
+  EXPECT_TRUE(r.wait_when_late);
 }
 
 TEST(RigSpec, ErrorsNameTheArgumentAndTheProblem) {
@@ -32,6 +34,7 @@ TEST(RigSpec, ErrorsNameTheArgumentAndTheProblem) {
            {"sim://nowhere", "unknown scenario 'nowhere'"},
            {"sim://driving?colour=red", "unknown parameter 'colour'"},
            {"sim://driving?seed=-1", "seed must be"},
+           {"sim://driving?late=never", "late must be skip or wait"},
            {"sim://driving?stall_at=1", "stall_at and stall_for go together"},
            {"sim://driving?name=a/b", "name 'a/b'"},
            {"/no/such/rig", "neither sim://SCENARIO"}}) {

@@ -65,7 +65,8 @@ TEST_F(OutputTransaction, KillAndRerunGivesTheUninterruptedOutputs) {
                                   : "run " + session_ + " -o " + out.string() + kOpts;
     const int at = rows(rng);
     const pid_t pid = spawn(cmd, "kill_" + std::to_string(k));
-    const fs::path watched = batch ? out / "drive" / "poses.csv" : out / "poses.csv";
+    // A batch writes into ROOT/.partial/NAME until the session is finished.
+    const fs::path watched = batch ? out / ".partial" / "drive" / "poses.csv" : out / "poses.csv";
     if (wait_for_lines(watched, 1 + at, pid)) {
       ::kill(pid, SIGKILL);
       killed += wait_exit(pid) == -SIGKILL;

@@ -81,6 +81,45 @@ TEST_F(RunCommand, GazeOffWritesNoAnalytics) {
   EXPECT_EQ(s.find("gaze"), nullptr);
 }
 
+// Issue 12, item 5: --export openface writes every poses.csv row in OpenFace's columns.
+TEST_F(RunCommand, ExportOpenFaceWritesEveryRowInItsColumns) {
+  const fs::path out = root_ / "out_openface";
+  const Result r = gazeflow("run " + session_ + " -o " + out.string() +
+                            " --backend cpu --max-frames 12 --export openface");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<PoseRow> rows;
+  ASSERT_TRUE(read_poses_csv((out / "poses.csv").string(), &rows).ok());
+  std::ifstream in(out / "openface.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line.rfind("frame,face_id,timestamp,confidence,success,gaze_0_x", 0), 0u) << line;
+  EXPECT_NE(line.find(",pose_Tx,pose_Ty,pose_Tz,pose_Rx,pose_Ry,pose_Rz"), std::string::npos);
+  size_t n = 0, with_pose = 0;
+  for (; std::getline(in, line); ++n) {
+    ASSERT_LT(n, rows.size());
+    std::vector<double> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(std::stod(cell));
+    ASSERT_EQ(f.size(), 19u) << line;
+    EXPECT_EQ(f[0], rows[n].frame);
+    EXPECT_EQ(f[4], rows[n].success ? 1 : 0);
+    if (!rows[n].success) continue;
+    ++with_pose;
+    EXPECT_NEAR(f[15], rows[n].tz_mm, 0.05);                     // pose_Tz, mm
+    // pose_Ry = asin(R02) of R = Ry(yaw) Rx(pitch) Rz(roll), in radians to 3 decimals.
+    const double deg = M_PI / 180;
+    EXPECT_NEAR(f[17], std::asin(std::sin(rows[n].yaw_deg * deg) * std::cos(rows[n].pitch_deg * deg)),
+                6e-4);
+  }
+  EXPECT_EQ(n, rows.size());
+  EXPECT_GT(with_pose, 0u);
+  EXPECT_EQ(summary(out).find("options")->find("export")->string, "openface");
+  // A run without the option leaves no stale openface.csv behind.
+  ASSERT_EQ(gazeflow("run " + session_ + " -o " + out.string() + " --backend cpu --max-frames 4").code, 0);
+  EXPECT_FALSE(fs::exists(out / "openface.csv"));
+  EXPECT_EQ(gazeflow("run " + session_ + " -o x --export openfaces").code, 2);
+}
+
 TEST_F(RunCommand, BadTasksFileNamesFileAndLine) {
   const std::string tasks = (root_ / "tasks_bad.csv").string();
   std::ofstream(tasks) << "label,start_s,end_s,zone\nradio,1,2,gps\nradio,x,,\n";

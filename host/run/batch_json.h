@@ -1,0 +1,31 @@
+// ROOT/batch.json of `gazeflow batch`: one entry per session (how it ended, frames, speed,
+// error), written atomically at the batch's end (docs/formats.md "batch.json").
+#pragma once
+#include <string>
+#include <vector>
+
+#include "base/status.h"
+
+namespace gazeflow {
+
+struct BatchEntry {
+  std::string name;     // ROOT/<name>
+  std::string session;  // the input directory
+  // done | skipped (complete already) | no_face | failed | interrupted | missing (Slurm
+  // --collect: no task reported it)
+  std::string status;
+  int exit_code = 0;
+  std::string output;   // where the outputs are: ROOT/<name>, or ROOT/.partial/<name>
+  bool has_summary = false;  // the numbers below are summary.json's
+  int frames = 0, frames_with_pose = 0, init_frame = -1;
+  double wall_s = 0, fps = 0;
+  std::string error;    // the one-line message when exit_code != 0
+};
+
+// "done", "no_face", "failed" or "interrupted" for a session's exit code.
+std::string batch_status(int exit_code);
+
+std::string batch_json(const std::vector<BatchEntry>& entries);
+Status write_batch_json(const std::string& path, const std::vector<BatchEntry>& entries);
+
+}  // namespace gazeflow
