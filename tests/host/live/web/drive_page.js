@@ -49,12 +49,26 @@ async function main() {
           if (seen[n] && /^-?\d/.test(c.yaw)) seen[n].add(c.yaw);
       } catch (e) { /* the page is closing */ }
     }, 100);
-    await page.waitForFunction((names, first) => names.every(n => {
-      const c = document.querySelector(`#rigs .rig[data-rig="${n}"]`);
-      return Number(c.querySelector(".frame").textContent) >= first[n].frame + 30 &&
-             c.querySelector(".zone").textContent !== "–";
-    }), { timeout: 45000 }, rigs, out.first);
-    out.later = await cards(page);
+    // The cards as they were when the condition held: read in the same call, since a zone
+    // shown now may be "–" again a moment later (the driver looks between zones).
+    const later = await page.waitForFunction((names, first) => {
+      const snap = {};
+      for (const n of names) {
+        const c = document.querySelector(`#rigs .rig[data-rig="${n}"]`);
+        const card = {
+          yaw: c.querySelector(".yaw").textContent,
+          pitch: c.querySelector(".pitch").textContent,
+          zone: c.querySelector(".zone").textContent,
+          frame: Number(c.querySelector(".frame").textContent),
+          state: c.querySelector(".state").textContent,
+          fps: c.querySelector(".fps").textContent,
+        };
+        if (card.frame < first[n].frame + 30 || card.zone === "–") return false;
+        snap[n] = card;
+      }
+      return snap;
+    }, { timeout: 45000 }, rigs, out.first);
+    out.later = await later.jsonValue();
     out.yaw_seen = Object.fromEntries(rigs.map(n => [n, [...seen[n]]]));
     out.connection = await page.$eval("#connection", e => e.textContent);
     await page.screenshot({ path: screenshot });
