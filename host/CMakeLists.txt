@@ -72,8 +72,12 @@ if(GAZEFLOW_BUILD_PYTHON)
   pybind11_add_module(_gazeflow ${CMAKE_CURRENT_SOURCE_DIR}/python/module.cc)
   target_link_libraries(_gazeflow PRIVATE gazeflow_host)
   set_target_properties(_gazeflow PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${py_pkg})
-  add_custom_command(TARGET _gazeflow POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different
+  # The package's Python part, copied whenever it changes (not only when _gazeflow relinks).
+  add_custom_command(OUTPUT ${py_pkg}/__init__.py
+    COMMAND ${CMAKE_COMMAND} -E copy
             ${CMAKE_CURRENT_SOURCE_DIR}/python/gazeflow/__init__.py ${py_pkg}/__init__.py
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/gazeflow/__init__.py
     VERBATIM)
+  add_custom_target(gazeflow_python_package ALL DEPENDS ${py_pkg}/__init__.py)
+  add_dependencies(_gazeflow gazeflow_python_package)
 endif()

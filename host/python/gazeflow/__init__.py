@@ -25,6 +25,10 @@ _NO_FACE = 3
 
 
 def _frame(columns, as_frame):
+    # Empty text cells are None (NaN in pandas), as pandas.read_csv reads poses.csv.
+    for key in ("zone", "gaze_source"):
+        if key in columns:
+            columns[key] = [v if v else None for v in columns[key]]
     if not as_frame:
         return columns
     import pandas  # only here: the module itself needs no pandas
@@ -55,6 +59,7 @@ def run(session_dir, out_dir=None, as_frame=True, **options):
             summary = json.load(f)
         columns = _gazeflow.read_poses(os.path.join(out, "poses.csv"))
     if not as_frame:
+        columns = _frame(columns, False)
         columns["summary"] = summary
         return columns
     frame = _frame(columns, True)

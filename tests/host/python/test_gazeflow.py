@@ -42,6 +42,7 @@ def test_run_returns_the_cli_rows_as_a_dataframe(session, tmp_path):
     np.testing.assert_allclose(got[numeric].to_numpy(float), expected[numeric].to_numpy(float),
                                rtol=0, atol=1e-9, equal_nan=True)
     assert (got["zone"].fillna("") == expected["zone"].fillna("")).all()
+    assert got["zone"].isna().sum() == expected["zone"].isna().sum()  # empty cells are NaN
     assert got.attrs["summary"]["frames"] == FRAMES
     assert got.attrs["summary"]["init_frame"] >= 0
     # Without out_dir: a temporary directory; as_frame=False gives plain lists.
