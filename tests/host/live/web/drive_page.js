@@ -5,15 +5,21 @@
 "use strict";
 const puppeteer = require("puppeteer-core");
 
-async function cards(page) {
-  return page.$$eval("#rigs .rig", els => Object.fromEntries(els.map(c => [c.dataset.rig, {
+// What one rig's card shows; defined in the page (before it loads), so that both a read from
+// here and a condition evaluated in the page use the same fields.
+function installCardReader() {
+  window.readCard = c => ({
     yaw: c.querySelector(".yaw").textContent,
     pitch: c.querySelector(".pitch").textContent,
     zone: c.querySelector(".zone").textContent,
     frame: Number(c.querySelector(".frame").textContent),
     state: c.querySelector(".state").textContent,
     fps: c.querySelector(".fps").textContent,
-  }])));
+  });
+}
+
+async function cards(page) {
+  return page.$$eval("#rigs .rig", els => Object.fromEntries(els.map(c => [c.dataset.rig, window.readCard(c)])));
 }
 
 async function main() {
@@ -31,6 +37,7 @@ async function main() {
     page.on("console", m => { if (m.type() === "error") out.console_errors.push(m.text()); });
     page.on("pageerror", e => out.console_errors.push(String(e)));
     await page.setViewport({ width: 1280, height: 760 });
+    await page.evaluateOnNewDocument(installCardReader);
     await page.goto(url, { waitUntil: "load" });
     await page.$eval("#user", (e, v) => { e.value = v; }, user);
     await page.type("#password", password);
@@ -55,14 +62,7 @@ async function main() {
       const snap = {};
       for (const n of names) {
         const c = document.querySelector(`#rigs .rig[data-rig="${n}"]`);
-        const card = {
-          yaw: c.querySelector(".yaw").textContent,
-          pitch: c.querySelector(".pitch").textContent,
-          zone: c.querySelector(".zone").textContent,
-          frame: Number(c.querySelector(".frame").textContent),
-          state: c.querySelector(".state").textContent,
-          fps: c.querySelector(".fps").textContent,
-        };
+        const card = window.readCard(c);
         if (card.frame < first[n].frame + 30 || card.zone === "–") return false;
         snap[n] = card;
       }
