@@ -69,6 +69,10 @@ async function main() {
       return snap;
     }, { timeout: 45000 }, rigs, out.first);
     out.later = await later.jsonValue();
+    // The first frames are the frontal start, where a yaw to one decimal may not move yet:
+    // give each card up to 45 s more to show a second value (the test asserts two).
+    for (let i = 0; i < 450 && rigs.some(n => seen[n].size < 2); ++i)
+      await new Promise(resolve => setTimeout(resolve, 100));
     out.yaw_seen = Object.fromEntries(rigs.map(n => [n, [...seen[n]]]));
     out.connection = await page.$eval("#connection", e => e.textContent);
     await page.screenshot({ path: screenshot });
