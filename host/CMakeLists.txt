@@ -40,15 +40,49 @@ foreach(f ${web_files})
   list(APPEND web_pairs "${f}=${web_src}/${f}")
   list(APPEND web_deps ${web_src}/${f})
 endforeach()
+set(embed_script ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake)
 set(web_assets_cc ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc)
-string(REPLACE ";" "\\;" web_pairs_arg "${web_pairs}")
 add_custom_command(
   OUTPUT ${web_assets_cc}
-  COMMAND ${CMAKE_COMMAND} "-DFILES=${web_pairs}" -DOUT=${web_assets_cc} -P ${web_src}/embed_web.cmake
-  DEPENDS ${web_deps} ${web_src}/embed_web.cmake
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${web_pairs}" -DOUT=${web_assets_cc}
+          -DHEADER=host/live/web_assets.h -DFUNCTION=web_asset -P ${embed_script}
+  DEPENDS ${web_deps} ${embed_script}
   COMMENT "embedding the instructor page"
   VERBATIM)
 list(APPEND host_sources ${web_assets_cc})
+
+# The report's chart libraries (Vega, Vega-Lite, vega-embed from npm, pinned by
+# host/report/web/package-lock.json) and its own stylesheet and script, embedded the same way
+# and inlined into every report.html (docs/report.md).
+set(report_src ${CMAKE_CURRENT_SOURCE_DIR}/report/web)
+set(report_npm ${CMAKE_BINARY_DIR}/report_web)
+set(report_libs
+  "vega.min.js=${report_npm}/node_modules/vega/build/vega.min.js"
+  "vega-lite.min.js=${report_npm}/node_modules/vega-lite/build/vega-lite.min.js"
+  "vega-embed.min.js=${report_npm}/node_modules/vega-embed/build/vega-embed.min.js")
+set(report_stamp ${report_npm}/npm-ci.stamp)
+add_custom_command(
+  OUTPUT ${report_stamp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${report_npm}
+  COMMAND ${CMAKE_COMMAND} -E copy ${report_src}/package.json ${report_src}/package-lock.json ${report_npm}/
+  COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error
+  COMMAND ${CMAKE_COMMAND} -E touch ${report_stamp}
+  WORKING_DIRECTORY ${report_npm}
+  DEPENDS ${report_src}/package.json ${report_src}/package-lock.json
+  COMMENT "npm ci: the report's chart libraries"
+  VERBATIM)
+set(report_pairs ${report_libs} "report.css=${report_src}/report.css" "report.js=${report_src}/report.js"
+                 "package.json=${report_src}/package.json")
+set(report_assets_cc ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc)
+add_custom_command(
+  OUTPUT ${report_assets_cc}
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${report_pairs}" -DOUT=${report_assets_cc}
+          -DHEADER=host/report/report_assets.h -DFUNCTION=report_asset -P ${embed_script}
+  DEPENDS ${report_stamp} ${report_src}/report.css ${report_src}/report.js
+          ${report_src}/package.json ${embed_script}
+  COMMENT "embedding the report's chart libraries"
+  VERBATIM)
+list(APPEND host_sources ${report_assets_cc})
 
 add_library(gazeflow_host STATIC ${host_sources})
 target_link_libraries(gazeflow_host

@@ -6,11 +6,14 @@
 namespace gazeflow {
 namespace {
 
+// Sized by snprintf itself: %.6f of a large value has hundreds of digits (a fixed buffer
+// cut them, and the row no longer read back as written; found by perf/fuzz events_csv).
 std::string number(double v) {
   if (std::isnan(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  return buf;
+  const int n = std::snprintf(nullptr, 0, "%.6f", v);
+  std::string s(static_cast<size_t>(n), '\0');
+  std::snprintf(s.data(), s.size() + 1, "%.6f", v);
+  return s;
 }
 
 // Zone names come from the user's zones file: quote the rare one that needs it.

@@ -84,7 +84,7 @@ int run_demo(int argc, char** argv) {
   std::fprintf(stderr, "gazeflow: %s\n", kernels.log.c_str());
   ProgressLine progress(stderr, tty);
   std::vector<SessionReport> reports;
-  s = run_sessions({{session, out}}, run, kernels, &progress, &reports);
+  s = run_sessions({{session, out, ""}}, run, kernels, &progress, &reports);
   if (!s.ok() || reports.empty()) {
     std::fprintf(stderr, "gazeflow demo: %s\n", s.message().c_str());
     return kExitBadInput;

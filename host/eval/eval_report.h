@@ -127,6 +127,19 @@ struct DistractionEval {
   std::vector<EventMatch> events;  // every kind but blink (BlinkEval scores those)
 };
 
+// One truth frame after init, as the evaluator scored it (for plots: `gazeflow report`).
+// Angles are the relative rotations through the same decomposition; NaN where the frame has
+// no pose (or, for gaze_err_deg, no scored gaze).
+struct EvalFrame {
+  int frame = 0;
+  double time_s = 0;
+  double true_yaw_deg = std::nan(""), true_pitch_deg = std::nan(""), true_roll_deg = std::nan("");
+  double est_yaw_deg = std::nan(""), est_pitch_deg = std::nan(""), est_roll_deg = std::nan("");
+  double err_deg = std::nan("");       // geodesic
+  double gaze_err_deg = std::nan("");  // eyes open, not occluded, with a gaze
+  std::string truth_zone;
+};
+
 struct EvalReport {
   int init_frame = -1;  // -1: the pipeline created no model, nothing is scored
   int truth_frames = 0, pose_frames = 0, matched_frames = 0;

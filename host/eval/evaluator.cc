@@ -66,7 +66,7 @@ Status EvalOptions::Check() const {
 
 Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseRow>& poses,
                      int init_frame, const EvalOptions& options, EvalReport* report,
-                     const EvalSources& sources) {
+                     const EvalSources& sources, std::vector<EvalFrame>* frames) {
   if (Status s = options.Check(); !s.ok()) return Status::Error("eval options: " + s.message());
   std::map<int, const TruthRow*> truth_at;
   std::map<int, const PoseRow*> pose_at;
@@ -94,6 +94,7 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
     R_init = truth_rotation(*it->second);
   }
 
+  if (frames) frames->clear();
   BinAccumulator yaw(thesis_yaw_bins()), pitch(thesis_pitch_bins()), roll(thesis_roll_bins());
   std::vector<double> geodesic, times, truth_open, est_open;
   std::vector<double> true_angle, frame_err;  // per frame after init: |R_gt_rel|, error or NaN
@@ -114,6 +115,14 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
                                                          cv::Matx33d::eye())
                                     : 0.0);
     frame_err.push_back(std::nan(""));
+    EvalFrame ef;
+    ef.frame = t.frame;
+    ef.time_s = t.time_s;
+    ef.truth_zone = t.zone;
+    if (have_model) {
+      const YawPitchRoll gt = ypr_from_rotation(relative_rotation(truth_rotation(t), R_init));
+      ef.true_yaw_deg = gt.yaw_deg, ef.true_pitch_deg = gt.pitch_deg, ef.true_roll_deg = gt.roll_deg;
+    }
     // A row claiming success without a full rotation is a failed frame, not a crash.
     if (have_model && p && p->success && finite3(p->yaw_deg, p->pitch_deg, p->roll_deg)) {
       ++r.success_frames;
@@ -127,6 +136,8 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
       const double err = rotation_angle_deg(R_est, R_gt_rel);
       geodesic.push_back(err);
       frame_err.back() = err;
+      ef.err_deg = err;
+      ef.est_yaw_deg = est.yaw_deg, ef.est_pitch_deg = est.pitch_deg, ef.est_roll_deg = est.roll_deg;
       yaw.add(gt.yaw_deg, est.yaw_deg);  // Table 7.1: each angle binned by its own range
       pitch.add(gt.pitch_deg, est.pitch_deg);
       roll.add(gt.roll_deg, est.roll_deg);
@@ -145,8 +156,12 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
     if (p && has_gaze(*p) && eyes_open.back() && !t.occluded) {
       const double err = direction_angle_deg({p->gaze_d[0], p->gaze_d[1], p->gaze_d[2]},
                                              true_gaze_direction(t));
-      if (std::isfinite(err)) gaze_errors.push_back({err, p->gaze_source});
+      if (std::isfinite(err)) {
+        gaze_errors.push_back({err, p->gaze_source});
+        ef.gaze_err_deg = err;
+      }
     }
+    if (frames) frames->push_back(std::move(ef));
     // Both sides on the truth's clock, so their events compare in the same time base.
     truth_samples.push_back({t.frame, t.time_s, true, t.zone, t.eye_open});
     GazeSample e{t.frame, t.time_s, p && has_gaze(*p), "", est_open.back()};

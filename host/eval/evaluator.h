@@ -19,10 +19,11 @@ struct EvalSources {
 // Scores rows in memory. Rows are matched by frame index; frames on one side only are
 // counted, not fatal. init_frame < 0 means no model was created: every truth frame counts
 // as failed. Errors only when init_frame >= 0 has no truth row or a frame index repeats
-// (the rotation reference or the match would be ambiguous).
+// (the rotation reference or the match would be ambiguous). `frames`, when given, receives
+// one EvalFrame per truth frame after init.
 Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseRow>& poses,
                      int init_frame, const EvalOptions& options, EvalReport* report,
-                     const EvalSources& sources = {});
+                     const EvalSources& sources = {}, std::vector<EvalFrame>* frames = nullptr);
 
 // Checks OUT (check_run_summary: complete, made from SESSION's input, as many rows as
 // frames), reads SESSION/truth.csv and OUT/poses.csv, scores them and writes OUT/eval.json

@@ -1,7 +1,9 @@
 // events.csv (docs/analytics.md, docs/formats.md): completed distraction events, one row each,
-// appended as whole rows as they complete, so an interrupted run keeps them.
+// appended as whole rows as they complete, so an interrupted run keeps them; and its reader.
 #pragma once
+#include <istream>
 #include <string>
+#include <vector>
 
 #include "base/status.h"
 #include "engine/analytics/event.h"
@@ -20,5 +22,10 @@ class EventsWriter {
  private:
   RowFile file_;  // whole rows only
 };
+
+// Reads an events.csv written by EventsWriter (or write_events_csv). Errors name the file and
+// line: "events.csv:4: unknown kind 'nap'".
+Status read_events_csv(const std::string& path, std::vector<Event>* events);
+Status read_events_csv(std::istream& in, const std::string& name, std::vector<Event>* events);
 
 }  // namespace gazeflow

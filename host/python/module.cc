@@ -116,7 +116,7 @@ py::dict run(const std::string& session_dir, const std::string& out_dir, const p
     KernelSet kernels;
     check(make_kernel_set(KernelSetOptions::of(options.backend), &kernels));
     std::vector<SessionReport> reports;
-    check(run_sessions({{session_dir, out_dir}}, options, kernels, nullptr, &reports));
+    check(run_sessions({{session_dir, out_dir, ""}}, options, kernels, nullptr, &reports));
     code = reports.at(0).exit_code;
     message = reports.at(0).message;
   }

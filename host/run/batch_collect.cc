@@ -19,30 +19,6 @@ namespace {
 
 double number(const json::Value* v) { return v && v->is_number() ? v->number : std::nan(""); }
 
-std::string text(const json::Value* v) {
-  return v && v->type == json::Value::Type::kString ? v->string : "";
-}
-
-BatchEntry entry_of(const json::Value& e) {
-  BatchEntry b;
-  b.name = text(e.find("name"));
-  b.session = text(e.find("session"));
-  b.status = text(e.find("status"));
-  b.exit_code = static_cast<int>(number(e.find("exit_code")));
-  b.output = text(e.find("output"));
-  b.error = text(e.find("error"));
-  if (e.find("frames")) {
-    b.has_summary = true;
-    b.frames = static_cast<int>(number(e.find("frames")));
-    b.frames_with_pose = static_cast<int>(number(e.find("frames_with_pose")));
-    const double init = number(e.find("init_frame"));
-    b.init_frame = std::isnan(init) ? -1 : static_cast<int>(init);
-    b.wall_s = number(e.find("wall_s"));
-    b.fps = number(e.find("fps"));
-  }
-  return b;
-}
-
 // RFC 4180 quoting where a field needs it (paths may hold commas); pandas reads it.
 std::string field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -58,7 +34,10 @@ std::string row_of(const BatchEntry& e) {
   const bool have = (e.status == "done" || e.status == "skipped" || e.status == "no_face") &&
                     json::parse_file(e.output + "/" + output_files::kSummary, &sum).ok();
   const json::Value* st = have ? sum.find("statistics") : nullptr;
-  auto cell = [&](const json::Value* v) { r += "," + csv::num(number(v)); };
+  auto cell = [&](const json::Value* v) {
+    r += ',';
+    r += csv::num(number(v));
+  };
   cell(have ? sum.find("frames") : nullptr);
   cell(have ? sum.find("frames_with_pose") : nullptr);
   cell(have ? sum.find("success_rate_after_init") : nullptr);
@@ -102,7 +81,7 @@ Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* ent
     if (Status s = json::parse_file(path, &doc); !s.ok()) return s;
     if (const json::Value* list = doc.find("sessions"))
       for (const json::Value& e : list->array) {
-        BatchEntry b = entry_of(e);
+        BatchEntry b = batch_entry_of(e);
         reported[b.name] = std::move(b);
       }
   }

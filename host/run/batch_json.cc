@@ -1,6 +1,7 @@
-// batch.json writer.
+// batch.json writer and reader.
 #include "host/run/batch_json.h"
 
+#include <cmath>
 #include <map>
 
 #include "host/io/atomic_file.h"
@@ -8,6 +9,15 @@
 #include "host/run/session_runner.h"
 
 namespace gazeflow {
+namespace {
+
+double number(const json::Value* v) { return v && v->is_number() ? v->number : std::nan(""); }
+
+std::string text(const json::Value* v) {
+  return v && v->type == json::Value::Type::kString ? v->string : "";
+}
+
+}  // namespace
 
 std::string batch_status(int exit_code) {
   switch (exit_code) {
@@ -50,6 +60,41 @@ std::string batch_json(const std::vector<BatchEntry>& entries) {
   w.end_array();
   w.end_object();
   return w.str();
+}
+
+BatchEntry batch_entry_of(const json::Value& e) {
+  BatchEntry b;
+  b.name = text(e.find("name"));
+  b.session = text(e.find("session"));
+  b.status = text(e.find("status"));
+  const double code = number(e.find("exit_code"));
+  b.exit_code = std::isnan(code) ? 1 : static_cast<int>(code);
+  b.output = text(e.find("output"));
+  b.error = text(e.find("error"));
+  if (e.find("frames")) {
+    b.has_summary = true;
+    b.frames = static_cast<int>(number(e.find("frames")));
+    b.frames_with_pose = static_cast<int>(number(e.find("frames_with_pose")));
+    const double init = number(e.find("init_frame"));
+    b.init_frame = std::isnan(init) ? -1 : static_cast<int>(init);
+    b.wall_s = number(e.find("wall_s"));
+    b.fps = number(e.find("fps"));
+  }
+  return b;
+}
+
+Status read_batch_json(const std::string& path, std::vector<BatchEntry>* entries) {
+  json::Value doc;
+  if (Status s = json::parse_file(path, &doc); !s.ok()) return s;
+  const json::Value* list = doc.find("sessions");
+  if (!list || list->type != json::Value::Type::kArray)
+    return Status::Error(path + ": no 'sessions' array (is it a gazeflow batch.json?)");
+  entries->clear();
+  for (const json::Value& e : list->array) {
+    if (!e.is_object()) return Status::Error(path + ": an entry of 'sessions' is not an object");
+    entries->push_back(batch_entry_of(e));
+  }
+  return Status::Ok();
 }
 
 Status write_batch_json(const std::string& path, const std::vector<BatchEntry>& entries) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/status.h"
+#include "host/io/json.h"
 
 namespace gazeflow {
 
@@ -26,6 +27,10 @@ struct BatchEntry {
 std::string batch_status(int exit_code);
 
 std::string batch_json(const std::vector<BatchEntry>& entries);
+// One entry of a parsed batch.json's "sessions" array (absent keys stay at their defaults).
+BatchEntry batch_entry_of(const json::Value& e);
+// Reads ROOT/batch.json back; errors name the file.
+Status read_batch_json(const std::string& path, std::vector<BatchEntry>* entries);
 Status write_batch_json(const std::string& path, const std::vector<BatchEntry>& entries);
 
 }  // namespace gazeflow

@@ -38,6 +38,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)  # host/io/openface_csv.cc
 file(GLOB io_sources CONFIGURE_DEPENDS ${GAZEFLOW_ROOT}/host/io/*.cc)
 add_library(gazeflow_fuzz_parsers STATIC ${io_sources}
   ${GAZEFLOW_ROOT}/engine/analytics/task_timeline.cc
+  ${GAZEFLOW_ROOT}/engine/analytics/event.cc
   ${GAZEFLOW_ROOT}/engine/geometry/stereo_rig.cc
   targets.cc)
 target_compile_options(gazeflow_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)

@@ -9,6 +9,8 @@
 //   zones_yaml   load_zones; accepted zones have a name, a finite centre, a radius in (0, 180)
 //   truth_csv    read_truth_csv; accepted rows re-read from format_truth_row unchanged
 //   poses_csv    read_poses_csv; the same with format_pose_row
+//   events_csv   read_events_csv (what `gazeflow report` reads); the same with
+//                format_event_csv_row
 //   tasks_csv    parse_task_timeline (what read_tasks_csv runs); accepted tasks pass Check()
 //   json         json::parse; accepted numbers are finite, JsonWriter(parse(x)) is a fixed
 //                point of parse-then-write
@@ -42,6 +44,7 @@ Outcome rig_yaml(const uint8_t* data, size_t size);
 Outcome zones_yaml(const uint8_t* data, size_t size);
 Outcome truth_csv(const uint8_t* data, size_t size);
 Outcome poses_csv(const uint8_t* data, size_t size);
+Outcome events_csv(const uint8_t* data, size_t size);
 Outcome tasks_csv(const uint8_t* data, size_t size);
 Outcome json(const uint8_t* data, size_t size);
 Outcome csv(const uint8_t* data, size_t size);
@@ -58,6 +61,7 @@ inline constexpr Target kTargets[] = {
     {"rig_yaml", rig_yaml},   {"zones_yaml", zones_yaml}, {"truth_csv", truth_csv},
     {"poses_csv", poses_csv}, {"tasks_csv", tasks_csv},   {"json", json},
     {"csv", csv},             {"grey_image", grey_image}, {"session_dir", session_dir},
+    {"events_csv", events_csv},
 };
 
 // Silences OpenCV's own logging (a fuzzer feeds it garbage on purpose).

@@ -29,6 +29,7 @@
 #include "host/io/csv.h"
 #include "host/io/grey_image.h"
 #include "host/io/json.h"
+#include "host/io/events_csv.h"
 #include "host/io/poses_csv.h"
 #include "host/io/rig_yaml.h"
 #include "host/io/session_reader.h"
@@ -300,6 +301,15 @@ Outcome poses_csv(const uint8_t* data, size_t size) {
         return read_poses_csv(in, name, rows);
       },
       format_pose_row);
+}
+
+Outcome events_csv(const uint8_t* data, size_t size) {
+  return csv_table<Event>(
+      data, size, "events.csv", kEventsCsvHeader,
+      [](std::istream& in, const std::string& name, std::vector<Event>* rows) {
+        return read_events_csv(in, name, rows);
+      },
+      format_event_csv_row);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -162,6 +162,33 @@ TEST(Evaluator, LossesAndRecoveryTime) {
   EXPECT_NEAR(r.geodesic_deg.max, 20.0, 1e-6);
 }
 
+TEST(Evaluator, PerFrameTraceHoldsEachScoredFrame) {
+  const auto truth = make_truth(120);
+  auto poses = poses_from_truth(truth, 10);
+  for (auto& p : poses) p.yaw_deg += 2.0;
+  poses[50].success = false;
+  EvalReport r;
+  std::vector<EvalFrame> frames = {EvalFrame{}};  // replaced, not appended to
+  ASSERT_TRUE(evaluate_rows(truth, poses, 10, EvalOptions{}, &r, {}, &frames).ok());
+  ASSERT_EQ(frames.size(), 110u);  // the truth frames from init on
+  EXPECT_EQ(static_cast<int>(frames.size()), r.frames_after_init);
+  EXPECT_EQ(frames.front().frame, 10);
+  EXPECT_DOUBLE_EQ(frames.front().time_s, truth[10].time_s);
+  EXPECT_NEAR(frames.front().true_yaw_deg, 0.0, 1e-9);  // relative to the init pose
+  int scored = 0;
+  for (const EvalFrame& f : frames) {
+    EXPECT_TRUE(std::isfinite(f.true_yaw_deg)) << f.frame;
+    if (f.frame == 50) {
+      EXPECT_TRUE(std::isnan(f.err_deg));
+      EXPECT_TRUE(std::isnan(f.est_yaw_deg));
+      continue;
+    }
+    ++scored;
+    EXPECT_NEAR(f.err_deg, 2.0, 1e-6) << f.frame;
+  }
+  EXPECT_EQ(scored, r.geodesic_deg.count);
+}
+
 TEST(Evaluator, LossAtTheEndIsNotRecovered) {
   const auto truth = make_truth(100);
   auto poses = poses_from_truth(truth, 0);

@@ -1,0 +1,201 @@
+// Vega-Lite specs of the report (https://vega.github.io/vega-lite/docs/).
+#include "host/report/charts.h"
+
+namespace gazeflow::report::charts {
+namespace {
+
+// Lines break at missing values instead of joining across a loss of tracking.
+constexpr const char* kBreakAtGaps = "break-paths-show-domains";
+
+Spec parse(const char* text) { return Spec::parse(text); }
+
+}  // namespace
+
+Spec head_rotation() {
+  Spec s = parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "frames"}, "width": "container", "height": 260,
+    "transform": [{"fold": ["yaw", "pitch", "roll"], "as": ["angle", "deg"]}],
+    "mark": {"type": "line", "strokeWidth": 1.2},
+    "encoding": {
+      "x": {"field": "t", "type": "quantitative", "title": "time (s)"},
+      "y": {"field": "deg", "type": "quantitative", "title": "head rotation (deg)"},
+      "color": {"field": "angle", "type": "nominal", "sort": ["yaw", "pitch", "roll"],
+                "title": null}}})json");
+  s["mark"]["invalid"] = kBreakAtGaps;
+  return s;
+}
+
+Spec tracking() {
+  Spec s = parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "vconcat": [
+      {"data": {"name": "tracking"}, "width": 880, "height": 34,
+       "mark": "rect",
+       "encoding": {
+         "x": {"field": "start", "type": "quantitative", "title": null},
+         "x2": {"field": "end"},
+         "color": {"field": "state", "type": "nominal", "title": "tracking",
+                   "scale": {"domain": ["no model yet", "tracked", "no pose"],
+                             "range": ["#b0b7bf", "#2a9d8f", "#e63946"]}},
+         "tooltip": [{"field": "state"}, {"field": "start", "title": "from (s)"},
+                     {"field": "end", "title": "to (s)"}]}},
+      {"data": {"name": "frames"}, "width": 880, "height": 140,
+       "mark": {"type": "line", "strokeWidth": 1, "color": "#457b9d"},
+       "encoding": {
+         "x": {"field": "t", "type": "quantitative", "title": "time (s)"},
+         "y": {"field": "inliers", "type": "quantitative", "title": "RANSAC inliers"}}}],
+    "resolve": {"scale": {"x": "shared"}}})json");
+  s["vconcat"][1]["mark"]["invalid"] = kBreakAtGaps;
+  return s;
+}
+
+Spec zone_timeline(bool with_truth) {
+  Spec s = parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "zone_runs"},
+    "mark": "rect",
+    "encoding": {
+      "x": {"field": "start", "type": "quantitative", "title": "time (s)"},
+      "x2": {"field": "end"},
+      "y": {"field": "zone", "type": "nominal", "title": null},
+      "color": {"field": "zone", "type": "nominal", "legend": null},
+      "tooltip": [{"field": "zone"}, {"field": "source"},
+                  {"field": "start", "title": "from (s)"}, {"field": "end", "title": "to (s)"}]}})json");
+  if (with_truth) {
+    s["width"] = 900;
+    s["height"] = {{"step", 16}};
+    s["encoding"]["row"] = {{"field", "source"}, {"type", "nominal"}, {"title", nullptr},
+                            {"sort", {"estimate", "truth"}}};
+  } else {
+    s["width"] = "container";
+    s["height"] = {{"step", 18}};
+  }
+  return s;
+}
+
+Spec dwell_per_task() {
+  return parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "dwell"}, "width": "container", "height": {"step": 26},
+    "mark": "bar",
+    "encoding": {
+      "y": {"field": "task", "type": "nominal", "sort": null, "title": null},
+      "x": {"field": "dwell_s", "type": "quantitative", "title": "dwell time (s)",
+            "stack": "zero"},
+      "color": {"field": "zone", "type": "nominal", "title": "zone"},
+      "tooltip": [{"field": "task"}, {"field": "zone"}, {"field": "dwell_s", "title": "dwell (s)"}]}})json");
+}
+
+Spec prc_per_task() {
+  return parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "prc"}, "width": "container", "height": {"step": 26},
+    "mark": {"type": "bar", "color": "#2a9d8f"},
+    "encoding": {
+      "y": {"field": "task", "type": "nominal", "sort": null, "title": null},
+      "x": {"field": "prc", "type": "quantitative", "title": "PRC (% of valid frames on the road centre)",
+            "scale": {"domain": [0, 100]}},
+      "tooltip": [{"field": "task"}, {"field": "prc", "title": "PRC (%)"}]}})json");
+}
+
+Spec events_timeline() {
+  return parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "events"}, "width": "container", "height": {"step": 22},
+    "encoding": {
+      "y": {"field": "kind", "type": "nominal", "title": null},
+      "color": {"field": "kind", "type": "nominal", "legend": null},
+      "tooltip": [{"field": "kind"}, {"field": "zone"}, {"field": "start", "title": "from (s)"},
+                  {"field": "end", "title": "to (s)"}, {"field": "value"}]},
+    "layer": [
+      {"mark": "rect",
+       "encoding": {"x": {"field": "start", "type": "quantitative", "title": "time (s)"},
+                    "x2": {"field": "end"}}},
+      {"mark": {"type": "tick", "thickness": 1.5},
+       "encoding": {"x": {"field": "start", "type": "quantitative"}}}]})json");
+}
+
+Spec eval_rotation() {
+  Spec s = parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "eval"}, "width": 900, "height": 130,
+    "transform": [
+      {"fold": ["true_yaw", "est_yaw", "true_pitch", "est_pitch", "true_roll", "est_roll"],
+       "as": ["key", "deg"]},
+      {"calculate": "split(datum.key, '_')[0] == 'true' ? 'truth' : 'estimate'", "as": "source"},
+      {"calculate": "split(datum.key, '_')[1]", "as": "angle"}],
+    "mark": {"type": "line", "strokeWidth": 1.1},
+    "encoding": {
+      "x": {"field": "t", "type": "quantitative", "title": "time (s)"},
+      "y": {"field": "deg", "type": "quantitative", "title": "deg"},
+      "color": {"field": "source", "type": "nominal", "title": null,
+                "scale": {"domain": ["truth", "estimate"], "range": ["#8d99ae", "#e76f51"]}},
+      "row": {"field": "angle", "type": "nominal", "sort": ["yaw", "pitch", "roll"], "title": null}}})json");
+  s["mark"]["invalid"] = kBreakAtGaps;
+  return s;
+}
+
+Spec eval_errors() {
+  Spec s = parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "eval"}, "width": "container", "height": 200,
+    "transform": [{"fold": ["err", "gaze_err"], "as": ["key", "deg"]},
+                  {"calculate": "datum.key == 'err' ? 'head rotation (geodesic)' : 'gaze direction'",
+                   "as": "error"}],
+    "mark": {"type": "line", "strokeWidth": 1},
+    "encoding": {
+      "x": {"field": "t", "type": "quantitative", "title": "time (s)"},
+      "y": {"field": "deg", "type": "quantitative", "title": "error (deg)"},
+      "color": {"field": "error", "type": "nominal", "title": null}}})json");
+  s["mark"]["invalid"] = kBreakAtGaps;
+  return s;
+}
+
+Spec eval_error_histogram() {
+  return parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "eval"}, "width": "container", "height": 180,
+    "transform": [{"filter": "isValid(datum.err)"}],
+    "mark": {"type": "bar", "color": "#457b9d"},
+    "encoding": {
+      "x": {"field": "err", "type": "quantitative", "bin": {"maxbins": 40},
+            "title": "head rotation error (deg, geodesic)"},
+      "y": {"aggregate": "count", "type": "quantitative", "title": "frames"}}})json");
+}
+
+Spec batch_prc() {
+  return parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "sessions"}, "width": "container", "height": {"step": 20},
+    "mark": {"type": "bar", "color": "#2a9d8f"},
+    "encoding": {
+      "y": {"field": "name", "type": "nominal", "sort": null, "title": null},
+      "x": {"field": "prc", "type": "quantitative", "title": "PRC (%)", "scale": {"domain": [0, 100]}},
+      "tooltip": [{"field": "name"}, {"field": "prc", "title": "PRC (%)"}]}})json");
+}
+
+Spec batch_speed() {
+  return parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "sessions"}, "width": "container", "height": {"step": 20},
+    "mark": {"type": "bar", "color": "#457b9d"},
+    "encoding": {
+      "y": {"field": "name", "type": "nominal", "sort": null, "title": null},
+      "x": {"field": "fps", "type": "quantitative", "title": "tracked frames per second"},
+      "tooltip": [{"field": "name"}, {"field": "fps"}, {"field": "pose_pct", "title": "frames with a pose (%)"}]}})json");
+}
+
+Spec batch_events() {
+  return parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "data": {"name": "batch_events"}, "width": "container", "height": {"step": 20},
+    "mark": "bar",
+    "encoding": {
+      "y": {"field": "name", "type": "nominal", "sort": null, "title": null},
+      "x": {"field": "count", "type": "quantitative", "title": "events", "stack": "zero"},
+      "color": {"field": "kind", "type": "nominal", "title": "event"},
+      "tooltip": [{"field": "name"}, {"field": "kind"}, {"field": "count"}]}})json");
+}
+
+}  // namespace gazeflow::report::charts
