@@ -1,6 +1,6 @@
 // `gazeflow demo`: the built-in default job. Renders a simulator session with ground truth,
 // runs the pose pipeline on it (as `gazeflow run` does), prints the evaluator's table and the
-// gaze scores and distraction summary of the run.
+// gaze scores and distraction summary of the run, and writes the run's HTML report.
 #include <cstdio>
 #include <filesystem>
 
@@ -8,6 +8,7 @@
 #include "host/cli/command.h"
 #include "host/eval/eval_output.h"
 #include "host/eval/evaluator.h"
+#include "host/report/write_report.h"
 #include "host/run/distraction_summary.h"
 #include "host/run/session_runner.h"
 #include "host/sim/simulator.h"
@@ -22,8 +23,9 @@ const char* const kUsage =
     "Renders a simulated stereo session (default: 10 s of `driving`) into DIR/session,\n"
     "tracks it into DIR/out (poses.csv, summary.json) and scores it against the ground\n"
     "truth (DIR/out/eval.json), printing the thesis' Table 7.1 layout, then the zone accuracy,\n"
-    "the gaze error and a summary of the distraction statistics. DIR defaults to\n"
-    "./gazeflow-demo. Scenarios (full lengths; the demo renders --seconds of them):\n"
+    "the gaze error and a summary of the distraction statistics; the plots are in\n"
+    "DIR/out/report.html (`gazeflow report`). DIR defaults to ./gazeflow-demo.\n"
+    "Scenarios (full lengths; the demo renders --seconds of them):\n"
     "yaw_sweep (12 s), pitch_roll (12 s), driving (30 s), night (30 s), fast (10 s),\n"
     "talking (30 s), pitch_wide (15 s), sweep_repeat (30 s).\n";
 
@@ -117,6 +119,15 @@ int run_demo(int argc, char** argv) {
   else
     std::printf("mean gaze error: no frames to score\n");
   if (r.summary.statistics) std::fputs(distraction_summary(*r.summary.statistics).c_str(), stdout);
+  report::SessionInputOptions report_options;
+  report_options.session = session;
+  report::WriteStats written;
+  if (Status w = report::write_session_report(out, report_options, out + "/report.html", &written);
+      !w.ok()) {
+    std::fprintf(stderr, "gazeflow demo: %s\n", w.message().c_str());
+    return kExitBadInput;
+  }
+  std::printf("plots: %s/report.html (open it in a browser)\n", out.c_str());
   return kExitOk;
 }
 

@@ -124,6 +124,16 @@ TEST_F(ReportCommand, BadOutputsAreOneLineErrorsAndKeepTheEarlierReport) {
   EXPECT_EQ(gazeflow("report --help").code, 0);
 }
 
+TEST_F(ReportCommand, DemoWritesItsReport) {
+  const fs::path dir = root_ / "demo";
+  const Result r = gazeflow("demo --dir " + dir.string() + " --seconds 1.5 --backend cpu");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("plots: " + (dir / "out").string() + "/report.html"), std::string::npos) << r.out;
+  const std::string html = slurp(dir / "out" / "report.html");
+  EXPECT_NE(html.find("Evaluation against the ground truth"), std::string::npos);
+  EXPECT_EQ(html.find("no evaluation"), std::string::npos);  // scored against its own session
+}
+
 TEST_F(ReportCommand, BatchOverviewLinksEachSessionsReport) {
   ASSERT_EQ(::access("/usr/bin/chromium", X_OK), 0) << "scripts/setup installs chromium";
   const std::string other = partial_session("second", 30);
