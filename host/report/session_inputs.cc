@@ -6,6 +6,7 @@
 
 #include "host/eval/evaluator.h"
 #include "host/eval/run_output_check.h"
+#include "host/io/csv.h"
 #include "host/io/events_csv.h"
 #include "host/io/output_files.h"
 #include "host/io/truth_csv.h"
@@ -49,9 +50,13 @@ Status load_session_inputs(const std::string& out_dir, const SessionInputOptions
   *in = SessionInputs{};
   in->out_dir = out_dir;
   std::error_code ec;
-  if (!fs::is_directory(out_dir, ec)) return Status::Error(out_dir + ": not a directory");
+  const bool is_dir = fs::is_directory(out_dir, ec);
+  if (ec) return Status::Error(out_dir + ": " + ec.message());
+  if (!is_dir) return Status::Error(out_dir + ": not a directory");
   const std::string summary = out_dir + "/" + output_files::kSummary;
-  if (!fs::exists(summary, ec))
+  const bool have_summary = fs::exists(summary, ec);
+  if (ec) return Status::Error(summary + ": " + ec.message());
+  if (!have_summary)
     return Status::Error(summary + ": missing (is " + out_dir +
                          " the -o of a finished gazeflow run?)");
   if (Status s = json::parse_file(summary, &in->summary); !s.ok()) return s;
@@ -63,11 +68,14 @@ Status load_session_inputs(const std::string& out_dir, const SessionInputOptions
       static_cast<double>(in->poses.size()) != frames->number)
     return Status::Error(out_dir + "/" + output_files::kPoses + ": " +
                          std::to_string(in->poses.size()) + " rows, but summary.json counts " +
-                         std::to_string(static_cast<long long>(frames->number)) +
+                         csv::num(frames->number) +
                          " frames: the run must be redone");
   in->frame_period_s = median_period(in->poses);
   const std::string events = out_dir + "/" + output_files::kEvents;
-  if (fs::exists(events, ec)) {
+  // A file that cannot even be looked at is an error, not "the gaze stage was off".
+  const bool have_events = fs::exists(events, ec);
+  if (ec) return Status::Error(events + ": " + ec.message());
+  if (have_events) {
     if (Status s = read_events_csv(events, &in->events); !s.ok()) return s;
     in->have_events = true;
   }
@@ -92,7 +100,9 @@ Status load_session_inputs(const std::string& out_dir, const SessionInputOptions
                     " named in summary.json is not found from here (pass --session DIR)";
     return Status::Ok();
   }
-  if (!fs::exists(session + "/truth.csv", ec)) {
+  const bool have_truth = fs::exists(session + "/truth.csv", ec);
+  if (ec) return Status::Error(session + "/truth.csv: " + ec.message());
+  if (!have_truth) {
     if (explicit_session) return Status::Error(session + "/truth.csv: missing");
     in->eval_note = "no evaluation: " + session + " has no truth.csv";
     return Status::Ok();

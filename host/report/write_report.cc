@@ -56,9 +56,15 @@ Status write_batch_report(const std::string& root, const SessionInputOptions& op
     b.entry = e;
     // A finished session is in ROOT/NAME whatever path the batch was given (batch.json's
     // "output" is as typed on its command line).
+    // Names are output folders of ROOT (host/run/output_names.h): never a path elsewhere.
+    if (e.name.empty() || e.name == "." || e.name == ".." || e.name.find('/') != std::string::npos)
+      return Status::Error(root + "/batch.json: session name '" + e.name + "' is not a folder of " + root);
     const std::string out = root + "/" + e.name;
     const bool finished = e.status == "done" || e.status == "skipped" || e.status == "no_face";
-    if (finished && fs::exists(out + "/" + output_files::kSummary, ec)) {
+    std::error_code sec;
+    const bool have_summary = finished && fs::exists(out + "/" + output_files::kSummary, sec);
+    if (sec) return Status::Error(out + "/" + output_files::kSummary + ": " + sec.message());
+    if (have_summary) {
       if (progress) progress(e.name);
       SessionInputOptions o = options;
       o.session.clear();  // each session's own, from its summary.json

@@ -114,7 +114,9 @@ TEST_F(ReportCommand, BadOutputsAreOneLineErrorsAndKeepTheEarlierReport) {
   EXPECT_NE(r.err.find((out / "summary.json").string() + ": missing"), std::string::npos) << r.err;
   r = gazeflow("report " + (root_ / "nowhere").string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, "gazeflow report: " + (root_ / "nowhere").string() + ": not a directory\n");
+  EXPECT_EQ(r.err, "gazeflow report: " + (root_ / "nowhere").string() + ": No such file or directory\n");
+  r = gazeflow("report " + (out / "poses.csv").string());
+  EXPECT_EQ(r.err, "gazeflow report: " + (out / "poses.csv").string() + ": not a directory\n");
   EXPECT_EQ(slurp(out / "report.html"), before);
 
   EXPECT_EQ(gazeflow("report").code, 2);
@@ -156,6 +158,14 @@ TEST_F(ReportCommand, BatchOverviewLinksEachSessionsReport) {
   EXPECT_EQ(j["sections"][1], "prc");  // events only where a session had one
   const json s = chromium(root / "second" / "report.html", root_ / "s.png", root_ / "chromium_s.json");
   expect_drawn(s);
+
+  const fs::path forged = root_ / "forged";
+  fs::create_directories(forged);
+  std::ofstream(forged / "batch.json")
+      << R"({"sessions": [{"name": "../batch/drive", "status": "done", "exit_code": 0}]})";
+  const Result bad = gazeflow("report --batch " + forged.string());
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("session name '../batch/drive' is not a folder of"), std::string::npos) << bad.err;
 
   const Result missing = gazeflow("report --batch " + (root_ / "nobatch").string());
   EXPECT_EQ(missing.code, 1);
