@@ -17,22 +17,28 @@ find_library(HTTPLIB_LIBRARY cpp-httplib REQUIRED)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/live/web_server.cc PROPERTIES
   COMPILE_DEFINITIONS "CPPHTTPLIB_OPENSSL_SUPPORT;CPPHTTPLIB_ZLIB_SUPPORT;CPPHTTPLIB_BROTLI_SUPPORT")
 
-# The instructor page (host/live/web/) and mqtt.js's browser bundle, installed from npm into the
-# build tree (package-lock.json pins it) and embedded in the binary.
+# `npm ci` of SRC/package.json (pinned by SRC/package-lock.json) into DEST, rerun when either
+# changes; OUTPUT is a file it installs (touched, so that it is newer than the lock file).
 find_program(NPM npm REQUIRED)
+function(gazeflow_npm_ci src dest output comment)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dest}
+    COMMAND ${CMAKE_COMMAND} -E copy ${src}/package.json ${src}/package-lock.json ${dest}/
+    COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -E touch ${output}
+    WORKING_DIRECTORY ${dest}
+    DEPENDS ${src}/package.json ${src}/package-lock.json
+    COMMENT "npm ci: ${comment}"
+    VERBATIM)
+endfunction()
+
+# The instructor page (host/live/web/) and mqtt.js's browser bundle, installed from npm into the
+# build tree and embedded in the binary.
 set(web_src ${CMAKE_CURRENT_SOURCE_DIR}/live/web)
 set(web_npm ${CMAKE_BINARY_DIR}/web)
 set(mqtt_js ${web_npm}/node_modules/mqtt/dist/mqtt.min.js)
-add_custom_command(
-  OUTPUT ${mqtt_js}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${web_npm}
-  COMMAND ${CMAKE_COMMAND} -E copy ${web_src}/package.json ${web_src}/package-lock.json ${web_npm}/
-  COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error
-  COMMAND ${CMAKE_COMMAND} -E touch ${mqtt_js}
-  WORKING_DIRECTORY ${web_npm}
-  DEPENDS ${web_src}/package.json ${web_src}/package-lock.json
-  COMMENT "npm ci: the instructor page's MQTT client"
-  VERBATIM)
+gazeflow_npm_ci(${web_src} ${web_npm} ${mqtt_js} "the instructor page's MQTT client")
 set(web_files index.html app.js style.css)
 set(web_pairs "mqtt.min.js=${mqtt_js}")
 set(web_deps ${mqtt_js})
@@ -61,16 +67,7 @@ set(report_libs
   "vega-lite.min.js=${report_npm}/node_modules/vega-lite/build/vega-lite.min.js"
   "vega-embed.min.js=${report_npm}/node_modules/vega-embed/build/vega-embed.min.js")
 set(report_stamp ${report_npm}/npm-ci.stamp)
-add_custom_command(
-  OUTPUT ${report_stamp}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${report_npm}
-  COMMAND ${CMAKE_COMMAND} -E copy ${report_src}/package.json ${report_src}/package-lock.json ${report_npm}/
-  COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error
-  COMMAND ${CMAKE_COMMAND} -E touch ${report_stamp}
-  WORKING_DIRECTORY ${report_npm}
-  DEPENDS ${report_src}/package.json ${report_src}/package-lock.json
-  COMMENT "npm ci: the report's chart libraries"
-  VERBATIM)
+gazeflow_npm_ci(${report_src} ${report_npm} ${report_stamp} "the report's chart libraries")
 set(report_pairs ${report_libs} "report.css=${report_src}/report.css" "report.js=${report_src}/report.js"
                  "package.json=${report_src}/package.json")
 set(report_assets_cc ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc)

@@ -209,22 +209,29 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
   return Status::Ok();
 }
 
-Status evaluate(const std::string& session_dir, const std::string& out_dir, EvalReport* report,
-                const EvalOptions& options) {
+Status score_run_output(const std::string& session_dir, const std::string& out_dir,
+                        const EvalOptions& options, const std::vector<PoseRow>* poses_read,
+                        EvalReport* report, std::vector<EvalFrame>* frames) {
   EvalSources src;
   src.truth = session_dir + "/truth.csv";
   src.poses = out_dir + "/poses.csv";
   src.summary = out_dir + "/summary.json";
   std::vector<TruthRow> truth;
-  std::vector<PoseRow> poses;
+  std::vector<PoseRow> own;
   RunOutputInfo run;
   Status s;
   // The summary first: an incomplete or stale OUT is refused before its rows are read.
   if (!(s = check_run_summary(session_dir, out_dir, &run))) return s;
   if (!(s = read_truth_csv(src.truth, &truth))) return s;
-  if (!(s = read_poses_csv(src.poses, &poses))) return s;
+  if (!poses_read && !(s = read_poses_csv(src.poses, &own))) return s;
+  const std::vector<PoseRow>& poses = poses_read ? *poses_read : own;
   if (!(s = check_pose_rows(out_dir, run, poses.size()))) return s;
-  if (!(s = evaluate_rows(truth, poses, run.init_frame, options, report, src))) return s;
+  return evaluate_rows(truth, poses, run.init_frame, options, report, src, frames);
+}
+
+Status evaluate(const std::string& session_dir, const std::string& out_dir, EvalReport* report,
+                const EvalOptions& options) {
+  if (Status s = score_run_output(session_dir, out_dir, options, nullptr, report); !s.ok()) return s;
   return write_file_atomic(out_dir + "/eval.json", eval_report_json(*report));
 }
 

@@ -25,6 +25,13 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
                      int init_frame, const EvalOptions& options, EvalReport* report,
                      const EvalSources& sources = {}, std::vector<EvalFrame>* frames = nullptr);
 
+// What evaluate() does but the writing: checks OUT against SESSION (check_run_summary, then
+// the row count), reads SESSION/truth.csv and scores. `poses_read`: OUT/poses.csv when the
+// caller has read it already (null: read here); `frames`: the per-frame trace, if wanted.
+Status score_run_output(const std::string& session_dir, const std::string& out_dir,
+                        const EvalOptions& options, const std::vector<PoseRow>* poses_read,
+                        EvalReport* report, std::vector<EvalFrame>* frames = nullptr);
+
 // Checks OUT (check_run_summary: complete, made from SESSION's input, as many rows as
 // frames), reads SESSION/truth.csv and OUT/poses.csv, scores them and writes OUT/eval.json
 // atomically. Errors name the file and the problem; scores never fail.

@@ -25,8 +25,7 @@ Page batch_page(const std::string& root, const std::vector<BatchSession>& sessio
   p.subtitle = std::to_string(sessions.size()) + " sessions";
   for (const auto& [status, count] : by_status) p.subtitle += ", " + std::to_string(count) + " " + status;
 
-  CsvDataset ds({{"name", Type::kString}, {"prc", Type::kNumber}, {"fps", Type::kNumber},
-                 {"pose_pct", Type::kNumber}});
+  CsvDataset ds({{"name", Type::kString}, {"prc", Type::kNumber}, {"fps", Type::kNumber}});
   CsvDataset ev({{"name", Type::kString}, {"kind", Type::kString}, {"count", Type::kNumber}});
   std::string rows;
   for (const BatchSession& s : sessions) {
@@ -36,7 +35,7 @@ Page batch_page(const std::string& root, const std::vector<BatchSession>& sessio
                                                           : std::nan("");
     const double prc = 100 * number(at(st, "prc"));
     ds.add_row({CsvDataset::str(e.name), CsvDataset::num(prc, 2),
-                CsvDataset::num(e.has_summary ? e.fps : std::nan(""), 2), CsvDataset::num(pose_pct, 2)});
+                CsvDataset::num(e.has_summary ? e.fps : std::nan(""), 2)});
     int events = 0;
     if (const json::Value* c = at(st, "event_counts"))
       for (const char* k : event_kind::kAll) {

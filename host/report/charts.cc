@@ -9,6 +9,25 @@ constexpr const char* kBreakAtGaps = "break-paths-show-domains";
 
 Spec parse(const char* text) { return Spec::parse(text); }
 
+// One bar per category (in data order) of a single value, with a tooltip of both; `percent`
+// fixes the axis to 0..100.
+Spec value_bars(const char* data, const char* category, const char* value, const char* title,
+                const char* colour, bool percent) {
+  Spec s = parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "width": "container", "height": {"step": 20}, "mark": {"type": "bar"},
+    "encoding": {"y": {"type": "nominal", "sort": null, "title": null},
+                 "x": {"type": "quantitative"}}})json");
+  s["data"] = {{"name", data}};
+  s["mark"]["color"] = colour;
+  s["encoding"]["y"]["field"] = category;
+  s["encoding"]["x"]["field"] = value;
+  s["encoding"]["x"]["title"] = title;
+  if (percent) s["encoding"]["x"]["scale"] = {{"domain", {0, 100}}};
+  s["encoding"]["tooltip"] = {{{"field", category}}, {{"field", value}, {"title", title}}};
+  return s;
+}
+
 }  // namespace
 
 Spec head_rotation() {
@@ -87,16 +106,12 @@ Spec dwell_per_task() {
       "tooltip": [{"field": "task"}, {"field": "zone"}, {"field": "dwell_s", "title": "dwell (s)"}]}})json");
 }
 
+
 Spec prc_per_task() {
-  return parse(R"json({
-    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
-    "data": {"name": "prc"}, "width": "container", "height": {"step": 26},
-    "mark": {"type": "bar", "color": "#2a9d8f"},
-    "encoding": {
-      "y": {"field": "task", "type": "nominal", "sort": null, "title": null},
-      "x": {"field": "prc", "type": "quantitative", "title": "PRC (% of valid frames on the road centre)",
-            "scale": {"domain": [0, 100]}},
-      "tooltip": [{"field": "task"}, {"field": "prc", "title": "PRC (%)"}]}})json");
+  Spec s = value_bars("prc", "task", "prc", "PRC (% of valid frames on the road centre)",
+                      "#2a9d8f", true);
+  s["height"] = {{"step", 26}};
+  return s;
 }
 
 Spec events_timeline() {
@@ -164,26 +179,12 @@ Spec eval_error_histogram() {
       "y": {"aggregate": "count", "type": "quantitative", "title": "frames"}}})json");
 }
 
-Spec batch_prc() {
-  return parse(R"json({
-    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
-    "data": {"name": "sessions"}, "width": "container", "height": {"step": 20},
-    "mark": {"type": "bar", "color": "#2a9d8f"},
-    "encoding": {
-      "y": {"field": "name", "type": "nominal", "sort": null, "title": null},
-      "x": {"field": "prc", "type": "quantitative", "title": "PRC (%)", "scale": {"domain": [0, 100]}},
-      "tooltip": [{"field": "name"}, {"field": "prc", "title": "PRC (%)"}]}})json");
-}
+
+
+Spec batch_prc() { return value_bars("sessions", "name", "prc", "PRC (%)", "#2a9d8f", true); }
 
 Spec batch_speed() {
-  return parse(R"json({
-    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
-    "data": {"name": "sessions"}, "width": "container", "height": {"step": 20},
-    "mark": {"type": "bar", "color": "#457b9d"},
-    "encoding": {
-      "y": {"field": "name", "type": "nominal", "sort": null, "title": null},
-      "x": {"field": "fps", "type": "quantitative", "title": "tracked frames per second"},
-      "tooltip": [{"field": "name"}, {"field": "fps"}, {"field": "pose_pct", "title": "frames with a pose (%)"}]}})json");
+  return value_bars("sessions", "name", "fps", "tracked frames per second", "#457b9d", false);
 }
 
 Spec batch_events() {

@@ -26,7 +26,7 @@ Spec events_timeline();
 Spec eval_rotation();
 Spec eval_errors();
 Spec eval_error_histogram();
-// Batch overview. "sessions": name, prc, fps, pose_pct; "batch_events": name, kind, count.
+// Batch overview. "sessions": name, prc, fps; "batch_events": name, kind, count.
 Spec batch_prc();
 Spec batch_speed();
 Spec batch_events();

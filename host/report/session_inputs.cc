@@ -5,11 +5,9 @@
 #include <filesystem>
 
 #include "host/eval/evaluator.h"
-#include "host/eval/run_output_check.h"
 #include "host/io/csv.h"
 #include "host/io/events_csv.h"
 #include "host/io/output_files.h"
-#include "host/io/truth_csv.h"
 
 namespace gazeflow::report {
 namespace {
@@ -27,20 +25,6 @@ double median_period(const std::vector<PoseRow>& rows) {
 // The run is complete: summary.json was written at its end, not by an interrupted or failed run.
 bool complete(const json::Value& summary) {
   return !summary.find("interrupted") && !summary.find("error");
-}
-
-Status score(const std::string& session, SessionInputs* in) {
-  RunOutputInfo run;
-  if (Status s = check_run_summary(session, in->out_dir, &run); !s.ok()) return s;
-  if (Status s = check_pose_rows(in->out_dir, run, in->poses.size()); !s.ok()) return s;
-  std::vector<TruthRow> truth;
-  EvalSources src;
-  src.truth = session + "/truth.csv";
-  src.poses = in->out_dir + "/" + output_files::kPoses;
-  src.summary = in->out_dir + "/" + output_files::kSummary;
-  if (Status s = read_truth_csv(src.truth, &truth); !s.ok()) return s;
-  return evaluate_rows(truth, in->poses, run.init_frame, EvalOptions{}, &in->eval, src,
-                       &in->eval_frames);
 }
 
 }  // namespace
@@ -108,7 +92,9 @@ Status load_session_inputs(const std::string& out_dir, const SessionInputOptions
     return Status::Ok();
   }
   in->session_dir = session;
-  if (Status s = score(session, in); !s.ok()) {
+  if (Status s = score_run_output(session, out_dir, EvalOptions{}, &in->poses, &in->eval,
+                                  &in->eval_frames);
+      !s.ok()) {
     if (explicit_session) return s;
     in->eval_note = "no evaluation: " + s.message();
     in->eval_frames.clear();
