@@ -7,6 +7,8 @@ find_package(PNG REQUIRED)
 # Eclipse Mosquitto's client library for the live MQTT output (host/live).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)
+# xxHash (libxxhash-dev) for the content fingerprint of session inputs (host/io).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # nlohmann-json for the live payloads, CLI11 for command lines (header-only, Debian packages).
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -87,7 +89,7 @@ target_link_libraries(gazeflow_host
          opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_calib3d
          opencv_objdetect TBB::tbb PNG::PNG PkgConfig::MOSQUITTO
          nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE ${HTTPLIB_LIBRARY})
+  PRIVATE ${HTTPLIB_LIBRARY} PkgConfig::XXHASH)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(gazeflow main.cc ${cli_sources})

@@ -8,6 +8,7 @@
 
 #include "host/cli/args.h"
 #include "host/cli/command.h"
+#include "host/io/path_safety.h"
 #include "host/run/batch_json.h"
 #include "host/run/batch_share.h"
 #include "host/run/complete_output.h"
@@ -26,8 +27,10 @@ const char* const kUsage =
     "NCC kernel requests of sessions running at the same time share kernel dispatches; on\n"
     "the CPU each session has kernels of its own (docs/graph.md). Each session\n"
     "writes ROOT/<its directory name>/poses.csv, events.csv and summary.json (clashing\n"
-    "names get a -2, -3, ... suffix). Prints one line per session at the end and writes\n"
-    "ROOT/batch.json (per session: status, frames, fps, error).\n"
+    "names get a -2, -3, ... suffix; a name of ROOT's own entries, .partial, slurm,\n"
+    "batch.json, sessions.csv, report.html, or one starting with '.', gets a leading '_').\n"
+    "ROOT must not be, hold or lie inside a SESSION (exit 2). Prints one line per session at\n"
+    "the end and writes ROOT/batch.json (per session: status, frames, fps, error).\n"
     "\n"
     "Resumable: a session whose ROOT/<name> already holds its finished run (summary.json of\n"
     "its current input, made with the same options, rows complete) is skipped. The others\n"
@@ -151,6 +154,19 @@ int run_batch(int argc, char** argv) {
     std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
     return kExitUsage;
   }
+  const std::string batch_json_path = args.get_or("batch-json", *root + "/batch.json");
+  // ROOT (and batch.json) apart from every input: ROOT/<name> is replaced when a session
+  // finishes, so a ROOT that holds a session would delete it (docs/guarantees.md).
+  {
+    std::vector<std::string> inputs = sessions;
+    if (!options.tasks_file.empty()) inputs.push_back(options.tasks_file);
+    Status s = check_output_apart(*root, "-o", inputs, "the input");
+    if (s.ok()) s = check_output_apart(batch_json_path, "--batch-json", inputs, "the input");
+    if (!s.ok()) {
+      std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
+      return kExitUsage;
+    }
+  }
   // Read before any work starts, so a bad timeline fails at once (it names FILE:LINE).
   if (Status s = load_run_tasks(&options); !s.ok()) {
     std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
@@ -179,7 +195,6 @@ int run_batch(int argc, char** argv) {
       std::fprintf(stderr, "gazeflow batch: part %d of %d has no session\n", part, parts);
     }
   }
-  const std::string batch_json_path = args.get_or("batch-json", *root + "/batch.json");
 
   // Finished sessions are skipped; the others run into ROOT/.partial/<name>.
   const std::string partial = *root + "/.partial";

@@ -1,10 +1,12 @@
 // `gazeflow calibrate`: chessboard stereo calibration to rig.yml (docs/calibration.md).
 #include <cstdio>
+#include <filesystem>
 
 #include "host/calib/chessboard.h"
 #include "host/calib/stereo_calibration.h"
 #include "host/cli/args.h"
 #include "host/cli/command.h"
+#include "host/io/rig_yaml.h"
 
 namespace gazeflow::cli {
 namespace {
@@ -52,6 +54,15 @@ int run_calibrate(int argc, char** argv) {
     return fail(args.error(), 2);
   if (Status s = options.Check(); !s.ok()) return fail(s.message(), 2);
 
+  // -o replaces an earlier rig.yml only: a file that does not read as one (an input image, a
+  // video, anything else) is never overwritten.
+  {
+    std::error_code ec;
+    StereoRig earlier;
+    if (std::filesystem::exists(std::filesystem::symlink_status(out, ec)) &&
+        !load_rig(out, &earlier).ok())
+      return fail(out + ": exists and is not a rig.yml: not overwritten (choose another -o)", 2);
+  }
   StereoCalibrationResult r;
   const Status s = calibrate_to_file(input, options, out, &r);
   for (const auto& b : r.bad) std::printf("skipped %s\n", b.c_str());

@@ -2,6 +2,7 @@
 // summary.json, live.json and, with --mqtt, the gazeflow/<rig>/{pose,event,status} topics
 // (docs/live.md). Parsed with CLI11.
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "host/cli/command.h"
+#include "host/io/path_safety.h"
 #include "host/live/live_runner.h"
 #include "host/run/interrupt.h"
 #include "host/run/session_runner.h"
@@ -43,7 +45,8 @@ const char* const kFooter =
     "exit codes:\n"
     "  0  every rig ran and its outputs are complete (also when stopped by a signal)\n"
     "  1  a rig failed (camera never opened, stream or write error: one line per rig names\n"
-    "     it; the other rigs ran to the end)\n"
+    "     it; the other rigs ran to the end), or, before anything ran, the broker refused a\n"
+    "     rig's login or denied it its status topic (the ACL: a login unlike the rig's name)\n"
     "  2  usage error\n";
 
 int run_live_command(int argc, char** argv) {
@@ -130,6 +133,22 @@ int run_live_command(int argc, char** argv) {
   if (Status s = check_rig_names(rigs); !s.ok()) {
     std::fprintf(stderr, "gazeflow live: %s\n", s.message().c_str());
     return kExitUsage;
+  }
+  // OUT apart from every file or folder the rigs read (recorded sessions, video files,
+  // calibrations, credentials): OUT/<rig> is written row by row.
+  {
+    std::vector<std::string> inputs;
+    for (const RigSpec& r : rigs) {
+      if (r.kind == RigSpec::Kind::kReplay) inputs.push_back(r.session_dir);
+      for (const std::string* f : {&r.left, &r.right, &r.calibration, &r.credentials})
+        if (!f->empty() && std::filesystem::exists(*f)) inputs.push_back(*f);
+    }
+    for (const std::string* f : {&o.run.tasks_file, &o.credentials, &o.ca_file})
+      if (!f->empty()) inputs.push_back(*f);
+    if (Status s = check_output_apart(o.out_dir, "-o", inputs, "the input"); !s.ok()) {
+      std::fprintf(stderr, "gazeflow live: %s\n", s.message().c_str());
+      return kExitUsage;
+    }
   }
   if (Status s = load_run_tasks(&o.run); !s.ok()) {
     std::fprintf(stderr, "gazeflow live: %s\n", s.message().c_str());

@@ -4,6 +4,8 @@
 
 #include "host/cli/args.h"
 #include "host/cli/command.h"
+#include "host/io/json.h"
+#include "host/report/report_target.h"
 #include "host/report/write_report.h"
 
 namespace gazeflow::cli {
@@ -51,6 +53,19 @@ int run_report(int argc, char** argv) {
   options.eval = !args.has("no-eval");
   const std::string dir = batch ? args.get_or("batch", "") : args.positional()[0];
   const std::string html = args.get_or("o", dir + "/report.html");
+  // The page never lands inside the session it scores, over a file it reads, or over a file
+  // that is not a report (a usage error: nothing has been read yet).
+  std::string session = options.session;
+  if (session.empty() && !batch) {
+    json::Value summary;
+    if (json::parse_file(dir + "/summary.json", &summary).ok())
+      if (const json::Value* v = summary.find("session"); v && v->type == json::Value::Type::kString)
+        session = v->string;
+  }
+  if (Status s = report::check_report_target(html, dir, session); !s) {
+    std::fprintf(stderr, "gazeflow report: %s\n", s.message().c_str());
+    return 2;
+  }
   report::WriteStats stats;
   const Status s =
       batch ? report::write_batch_report(dir, options, html, &stats,

@@ -5,6 +5,7 @@
 
 #include "host/cli/args.h"
 #include "host/cli/command.h"
+#include "host/io/path_safety.h"
 #include "host/run/interrupt.h"
 #include "host/run/session_runner.h"
 
@@ -78,6 +79,13 @@ int run_run(int argc, char** argv) {
   RunOptions options;
   if (Status s = parse_run_options([&](const std::string& k) { return args.get(k); }, &options);
       !s.ok()) {
+    std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
+    return kExitUsage;
+  }
+  // OUT apart from everything the run reads: writing there must never replace an input.
+  std::vector<std::string> inputs{args.positional()[0]};
+  if (!options.tasks_file.empty()) inputs.push_back(options.tasks_file);
+  if (Status s = check_output_apart(*out, "-o", inputs, "the input"); !s.ok()) {
     std::fprintf(stderr, "gazeflow run: %s\n", s.message().c_str());
     return kExitUsage;
   }

@@ -9,6 +9,7 @@
 
 #include "host/cli/args.h"
 #include "host/cli/command.h"
+#include "host/io/path_safety.h"
 #include "host/run/batch_collect.h"
 #include "host/run/manifest.h"
 #include "host/run/run_options.h"
@@ -65,7 +66,8 @@ int collect(const std::string& root) {
     else
       std::printf("%-20s  %-11s  %6s  %6s  %6s  %s\n", e.name.c_str(), e.status.c_str(), "-",
                   "-", "-", e.error.c_str());
-    bad += e.status == "failed" || e.status == "missing" || e.status == "interrupted";
+    bad += e.status == "failed" || e.status == "missing" || e.status == "interrupted" ||
+           e.status == "stale";
   }
   std::fprintf(stderr, "gazeflow slurm: %zu sessions, %d not finished; wrote %s/batch.json and %s/sessions.csv\n",
                entries.size(), bad, root.c_str(), root.c_str());
@@ -130,12 +132,27 @@ int run_slurm(int argc, char** argv) {
     std::fprintf(stderr, "gazeflow slurm: %s: names no session\n", manifest->c_str());
     return kExitBadInput;
   }
+  // ROOT apart from every input: the tasks replace ROOT/<name> as sessions finish.
+  {
+    std::vector<std::string> inputs = sessions;
+    if (!options.tasks_file.empty()) inputs.push_back(options.tasks_file);
+    if (Status s = check_output_apart(*root, "-o", inputs, "the input"); !s.ok()) {
+      std::fprintf(stderr, "gazeflow slurm: %s\n", s.message().c_str());
+      return kExitUsage;
+    }
+  }
   for (const std::string& s : sessions) spec.sessions.push_back(std::filesystem::absolute(s).string());
   spec.root = std::filesystem::absolute(*root).lexically_normal().string();
   while (spec.root.size() > 1 && spec.root.back() == '/') spec.root.pop_back();
   spec.gazeflow = self_path();
   spec.partition = args.get_or("partition", "");
   spec.time_limit = args.get_or("time", "");
+  // A value that cannot be written into the script safely (a newline in --partition, a space
+  // in ROOT: #SBATCH lines cannot be quoted) is a usage error, before anything is written.
+  if (Status s = check_slurm_spec(spec); !s.ok()) {
+    std::fprintf(stderr, "gazeflow slurm: %s\n", s.message().c_str());
+    return kExitUsage;
+  }
   std::string script;
   int tasks = 0;
   if (Status s = write_slurm_job(spec, &script, &tasks); !s.ok()) {

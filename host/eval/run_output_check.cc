@@ -1,7 +1,6 @@
 // Output directory checks: complete, current, consistent.
 #include "host/eval/run_output_check.h"
 
-#include <cmath>
 #include <filesystem>
 
 #include "host/io/json.h"
@@ -12,14 +11,37 @@ namespace gazeflow {
 
 namespace {
 
-bool read_int(const json::Value* v, int* out) {
-  if (!v || !v->is_number() || v->number != std::floor(v->number) || std::fabs(v->number) > 1e9)
-    return false;
-  *out = static_cast<int>(v->number);
-  return true;
-}
+// The counters of summary.json besides frames and init_frame that tools read back (batch.json,
+// the report), checked with the run's timing: one out of range means a hand-edited file.
+constexpr const char* kCounts[] = {"frames_with_pose", "missing_frames", "models_built", "losses",
+                                   "reacquired"};
+constexpr const char* kStatisticsCounts[] = {"frames", "valid_frames", "blinks"};
 
 }  // namespace
+
+Status check_summary_numbers(const json::Value& summary, const std::string& path) {
+  int n = 0;
+  if (Status s = json::get_int(summary, "frames", json::kFrameCount, path, &n); !s.ok()) return s;
+  if (const json::Value* init = summary.find("init_frame"); init && !init->is_null())
+    if (Status s = json::get_int(summary, "init_frame", json::kFrameOrNone, path, &n); !s.ok())
+      return s;
+  for (const char* key : kCounts)
+    if (Status s = json::get_int(summary, key, json::kCount, path, &n); !s.ok()) return s;
+  double t = 0;
+  if (Status s = json::get_real(summary, "wall_s", json::kSeconds, path, &t); !s.ok()) return s;
+  if (Status s = json::get_real(summary, "fps", json::kRate, path, &t); !s.ok()) return s;
+  // The distraction statistics' counts, which the batch report adds up (docs/analytics.md).
+  const json::Value* st = summary.find("statistics");
+  if (!st || !st->is_object()) return Status::Ok();
+  const std::string in_st = path + ": statistics";
+  for (const char* key : kStatisticsCounts)
+    if (Status s = json::get_int(*st, key, json::kCount, in_st, &n); !s.ok()) return s;
+  if (const json::Value* events = st->find("event_counts"); events && events->is_object())
+    for (const auto& [kind, count] : events->object)
+      if (Status s = json::get_int(*events, kind, json::kCount, in_st + ": event_counts", &n); !s.ok())
+        return s;
+  return Status::Ok();
+}
 
 Status check_run_summary(const std::string& session_dir, const std::string& out_dir,
                          RunOutputInfo* info) {
@@ -53,17 +75,13 @@ Status check_run_summary(const std::string& session_dir, const std::string& out_
                          " has now (fingerprint " + recorded->string + ", the session's " +
                          now.hash + ": rig.yml, zones.yml or the frames differ)" + redo);
 
+  if (Status s = check_summary_numbers(doc, path); !s.ok()) return s;
   RunOutputInfo r;
-  if (!read_int(doc.find("frames"), &r.frames) || r.frames < 0)
-    return Status::Error(path + ": key 'frames' must be a non-negative integer");
+  if (!doc.find("frames")) return Status::Error(path + ": missing key 'frames'");
+  (void)json::get_int(doc, "frames", json::kFrameCount, path, &r.frames);
   const json::Value* init = doc.find("init_frame");
   if (!init) return Status::Error(path + ": missing key 'init_frame'");
-  if (init->is_null()) {
-    r.init_frame = -1;
-  } else if (!read_int(init, &r.init_frame)) {
-    return Status::Error(path + ": key 'init_frame' must be an integer or null");
-  }
-  if (r.init_frame < 0) r.init_frame = -1;
+  (void)json::get_int(doc, "init_frame", json::kFrameOrNone, path, &r.init_frame);  // null: -1
   *info = r;
   return Status::Ok();
 }

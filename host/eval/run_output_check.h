@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/status.h"
+#include "host/io/json.h"
 
 namespace gazeflow {
 
@@ -14,8 +15,12 @@ struct RunOutputInfo {
   int frames = 0;       // rows poses.csv must have
 };
 
-// Reads OUT/summary.json and checks it against SESSION; errors say what is wrong and that
-// the run must be redone.
+// The numbers of a summary.json (`path`, for the message) that tools read back: frames,
+// init_frame (-1 or null: no model), the counters and wall_s / fps, each within its range
+// where present (docs/formats.md). "OUT/summary.json: 'frames' is 1e+300, not a frame count".
+Status check_summary_numbers(const json::Value& summary, const std::string& path);
+// Reads OUT/summary.json and checks it against SESSION, and its numbers as above; errors
+// say what is wrong and that the run must be redone.
 Status check_run_summary(const std::string& session_dir, const std::string& out_dir,
                          RunOutputInfo* info);
 // The rows read from OUT/poses.csv against the summary's frame count.

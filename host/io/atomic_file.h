@@ -29,8 +29,15 @@ class AtomicFile {
 // Convenience: writes `contents` to `path` atomically.
 Status write_file_atomic(const std::string& path, const std::string& contents);
 
-// Moves directory `from` to `to` (same file system), replacing `to` and whatever it holds.
-// `to` is absent only between the removal and the rename.
-Status replace_directory(const std::string& from, const std::string& to);
+// Moves the output directory `from` to `to` (same file system), replacing an earlier output
+// directory at `to`. Only a `to` that holds nothing but gazeflow's own output files
+// (output_files::kAll, and their temp files) is replaced, file by file: anything else there
+// is an error and `to` stays as it was, so a command never deletes what it did not write
+// (docs/guarantees.md). `to` is absent only between its removal and the rename.
+Status replace_output_directory(const std::string& from, const std::string& to);
+
+// True when every entry of `dir` is one of gazeflow's output files (or a temp file of
+// one); *foreign gets the first other entry's name otherwise.
+bool holds_only_output_files(const std::string& dir, std::string* foreign);
 
 }  // namespace gazeflow

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -258,6 +259,59 @@ class ValueBuilder : public nlohmann::json_sax<nlohmann::json> {
 };
 
 }  // namespace
+
+std::string shown_number(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+namespace {
+
+std::string type_name(const Value& v) {
+  switch (v.type) {
+    case Value::Type::kNull: return "null";
+    case Value::Type::kBool: return v.boolean ? "true" : "false";
+    case Value::Type::kNumber: return shown_number(v.number);
+    case Value::Type::kString: return "a string";
+    case Value::Type::kArray: return "an array";
+    case Value::Type::kObject: return "an object";
+  }
+  return "?";
+}
+
+Status out_of_range(const std::string& where, const std::string& key, const Value& v,
+                    const char* what) {
+  return Status::Error(where + ": '" + key + "' is " + type_name(v) + ", not " + what);
+}
+
+}  // namespace
+
+Status get_int(const Value& object, const std::string& key, IntRange range,
+               const std::string& where, int* out) {
+  const Value* v = object.find(key);
+  if (!v) return Status::Ok();
+  // The comparisons are in double, where every int is exact; NaN fails them all.
+  if (!v->is_number() || !(v->number >= range.lo && v->number <= range.hi) ||
+      v->number != std::floor(v->number))
+    return out_of_range(where, key, *v, range.what);
+  *out = static_cast<int>(v->number);
+  return Status::Ok();
+}
+
+Status get_real(const Value& object, const std::string& key, RealRange range,
+                const std::string& where, double* out) {
+  const Value* v = object.find(key);
+  if (!v) return Status::Ok();
+  if (v->is_null()) {
+    *out = std::nan("");
+    return Status::Ok();
+  }
+  if (!v->is_number() || !(v->number >= range.lo && v->number <= range.hi))
+    return out_of_range(where, key, *v, range.what);
+  *out = v->number;
+  return Status::Ok();
+}
 
 Status parse(std::string_view text, Value* out) {
   *out = Value();

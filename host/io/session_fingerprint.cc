@@ -1,11 +1,13 @@
-// Session input fingerprint: content hashes of the small files, name + size of the frames.
+// Session input fingerprint: XXH3-64 over every input file's name, size and content.
 #include "host/io/session_fingerprint.h"
+
+#include <xxhash.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <memory>
 #include <vector>
 
 namespace gazeflow {
@@ -13,12 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr uint64_t kFnvOffset = 1469598103934665603ull, kFnvPrime = 1099511628211ull;
-
-uint64_t fnv1a(uint64_t h, const std::string& bytes) {
-  for (unsigned char c : bytes) h = (h ^ c) * kFnvPrime;
-  return h;
-}
+// Read size of the streamed hash: large enough that a frame is a handful of reads.
+constexpr size_t kReadBlock = 1 << 20;
 
 std::string hex(uint64_t h) {
   char buf[17];
@@ -26,47 +24,49 @@ std::string hex(uint64_t h) {
   return buf;
 }
 
-Status read_bytes(const fs::path& p, std::string* out) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return Status::Error(p.string() + ": cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return Status::Error(p.string() + ": read error");
-  *out = ss.str();
-  return Status::Ok();
-}
+// An XXH3 state that frees itself.
+struct Hasher {
+  Hasher() : state(XXH3_createState()) { XXH3_64bits_reset(state); }
+  ~Hasher() { XXH3_freeState(state); }
+  Hasher(const Hasher&) = delete;
+  Hasher& operator=(const Hasher&) = delete;
+  void add(const void* p, size_t n) { XXH3_64bits_update(state, p, n); }
+  void add(const std::string& s) { add(s.data(), s.size() + 1); }  // with its NUL: a separator
+  uint64_t digest() const { return XXH3_64bits_digest(state); }
+  XXH3_state_t* state;
+};
 
 }  // namespace
 
-std::string fnv1a_hex(const std::string& bytes) { return hex(fnv1a(kFnvOffset, bytes)); }
+std::string content_hash_hex(const std::string& bytes) {
+  return hex(XXH3_64bits(bytes.data(), bytes.size()));
+}
+
+Status hash_file(const std::string& path, uint64_t* hash, int64_t* bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error(path + ": cannot open");
+  Hasher h;
+  std::unique_ptr<char[]> buf(new char[kReadBlock]);
+  int64_t total = 0;
+  while (in.read(buf.get(), kReadBlock) || in.gcount() > 0) {
+    h.add(buf.get(), static_cast<size_t>(in.gcount()));
+    total += in.gcount();
+  }
+  if (in.bad()) return Status::Error(path + ": read error");
+  *hash = h.digest();
+  *bytes = total;
+  return Status::Ok();
+}
 
 Status fingerprint_session(const std::string& session_dir, SessionFingerprint* out) {
   const fs::path dir(session_dir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Status::Error(session_dir + ": not a session directory");
-  SessionFingerprint fp;
-  uint64_t h = kFnvOffset;
-  // Small files by content: their names are fixed, so the content is all that changes.
-  for (const char* name : {"rig.yml", "zones.yml"}) {
-    const fs::path p = dir / name;
-    if (!fs::exists(p, ec) && std::string(name) != "rig.yml") continue;
-    std::string bytes;
-    if (Status s = read_bytes(p, &bytes); !s.ok()) return s;
-    if (std::string(name) == "rig.yml") fp.rig_hash = fnv1a_hex(bytes);
-    h = fnv1a(h, std::string(name) + '\0' + bytes + '\0');
-    ++fp.files;
-    fp.bytes += static_cast<int64_t>(bytes.size());
-  }
-  // Frames and videos by relative name and size: hashing gigabytes of frames would cost
-  // more than the run, and a changed frame file all but always changes its size.
-  std::vector<std::pair<std::string, uintmax_t>> entries;
-  auto add = [&](const fs::directory_entry& e, const std::string& rel) -> Status {
-    std::error_code size_ec;
-    const uintmax_t size = e.file_size(size_ec);
-    if (size_ec) return Status::Error(e.path().string() + ": " + size_ec.message());
-    entries.emplace_back(rel, size);
-    return Status::Ok();
-  };
+  // The input files by relative name: rig.yml (required), zones.yml, left/ and right/ frames,
+  // left.* and right.* videos.
+  std::vector<std::string> files;
+  for (const char* name : {"rig.yml", "zones.yml"})
+    if (std::string(name) == "rig.yml" || fs::exists(dir / name, ec)) files.push_back(name);
   // Non-throwing iteration: a looping symlink is skipped as it is by the reader.
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::directory_entry& e = *it;
@@ -77,21 +77,30 @@ Status fingerprint_session(const std::string& session_dir, SessionFingerprint* o
       std::error_code sub_ec;
       for (fs::directory_iterator f(e.path(), sub_ec); !sub_ec && f != end; f.increment(sub_ec)) {
         std::error_code file_ec;
-        if (f->is_regular_file(file_ec))
-          if (Status s = add(*f, name + "/" + f->path().filename().string()); !s.ok()) return s;
+        if (f->is_regular_file(file_ec)) files.push_back(name + "/" + f->path().filename().string());
       }
       if (sub_ec) return Status::Error(e.path().string() + ": " + sub_ec.message());
     } else if (e.is_regular_file(type_ec) && (stem == "left" || stem == "right")) {
-      if (Status s = add(e, name); !s.ok()) return s;
+      files.push_back(name);
     }
   }
-  std::sort(entries.begin(), entries.end());
-  for (const auto& [rel, size] : entries) {
-    h = fnv1a(h, rel + '\0' + std::to_string(size) + '\0');
+  if (ec) return Status::Error(session_dir + ": " + ec.message());
+  std::sort(files.begin(), files.end());
+  SessionFingerprint fp;
+  Hasher all;
+  for (const std::string& rel : files) {
+    uint64_t h = 0;
+    int64_t size = 0;
+    if (Status s = hash_file((dir / rel).string(), &h, &size); !s.ok()) return s;
+    if (rel == "rig.yml") fp.rig_hash = hex(h);
+    // Name, size and content hash of each file, in name order.
+    all.add(rel);
+    all.add(std::to_string(size));
+    all.add(&h, sizeof h);
     ++fp.files;
-    fp.bytes += static_cast<int64_t>(size);
+    fp.bytes += size;
   }
-  fp.hash = hex(h);
+  fp.hash = hex(all.digest());
   *out = std::move(fp);
   return Status::Ok();
 }

@@ -1,7 +1,10 @@
 // Guarded cv::FileStorage opening (see yaml_file.h).
 #include "host/io/yaml_file.h"
 
+#include <cerrno>
+#include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string_view>
@@ -51,8 +54,13 @@ bool single_map_document(const std::string& text) {
 }  // namespace
 
 Status open_yaml(const std::string& path, cv::FileStorage* fs) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (st.type() == std::filesystem::file_type::not_found) return Status::Error(path + ": no such file");
+  if (st.type() == std::filesystem::file_type::directory)
+    return Status::Error(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error(path + ": cannot open");
+  if (!in) return Status::Error(path + ": cannot open (" + std::strerror(errno) + ")");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return Status::Error(path + ": read error");
   // perf/fuzz/regressions/*/binary_hangs_opencv.yml, */nul_byte_hangs_opencv.yml
@@ -63,9 +71,12 @@ Status open_yaml(const std::string& path, cv::FileStorage* fs) {
   // */second_document_hangs_opencv.yml
   if (!single_map_document(text))
     return Status::Error(path + ": expected a single YAML document (a map of keys)");
+  // OpenCV parses the bytes checked above, from memory: given a name, FileStorage reads one
+  // holding a newline as YAML text, not as a file name, and reading the file again would
+  // parse whatever it holds by then.
   try {
-    if (!fs->open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
-      return Status::Error(path + ": cannot open");
+    if (!fs->open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML))
+      return Status::Error(path + ": not a valid OpenCV YAML file");
   } catch (const std::exception&) {  // cv::Exception, std::length_error
     return Status::Error(path + ": not a valid OpenCV YAML file");
   }

@@ -17,9 +17,11 @@
 
 namespace gazeflow {
 
-// Opens `path` for reading as YAML. Errors: "PATH: cannot open", "PATH: not a valid OpenCV
-// YAML file", "PATH: not a text file (a NUL byte ...)", "PATH: base64 data (!!binary) is not
-// supported", "PATH: expected a single YAML document (a map of keys)".
+// Opens `path` for reading as YAML: its bytes are read here and parsed from memory, so any
+// path works, one holding a newline too. Errors: "PATH: no such file", "PATH: is a
+// directory, not a file", "PATH: cannot open", "PATH: not a valid OpenCV YAML file", "PATH:
+// not a text file (a NUL byte ...)", "PATH: base64 data (!!binary) is not supported", "PATH:
+// expected a single YAML document (a map of keys)".
 Status open_yaml(const std::string& path, cv::FileStorage* fs);
 
 }  // namespace gazeflow

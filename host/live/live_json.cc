@@ -75,6 +75,7 @@ std::string status_json(const RigStatus& s) {
             {"latency", latency(s.latency)},
             {"latency_total", latency(s.latency_total)},
             {"mqtt_dropped", s.mqtt_dropped},
+            {"mqtt_denied", s.mqtt_denied},
             {"mqtt_queued", s.mqtt_queued},
             {"time_ms", unix_ms_now()}};
   if (!s.error.empty()) j["error"] = s.error;

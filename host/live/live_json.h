@@ -28,6 +28,7 @@ struct RigStatus {
   LatencySummary latency;        // capture -> published, frames of the last period
   LatencySummary latency_total;  // the same over the whole run
   int64_t mqtt_dropped = 0;      // pose messages dropped while the broker was away
+  int64_t mqtt_denied = 0;       // event and status messages the broker refused (its ACL)
   int64_t mqtt_queued = 0;       // event and status messages waiting for the broker
   std::string error;
 };

@@ -31,6 +31,9 @@ using Clock = LiveClock;
 
 // How long the end of a run waits for the broker to acknowledge the last events and statuses.
 constexpr double kFlushTimeoutS = 10;
+// Setup: how long a rig's connection, and then its first status (the broker's answer to it),
+// may take before the run goes on without knowing (docs/live.md, "A refused login").
+constexpr double kSetupAnswerS = 3;
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -99,6 +102,7 @@ RigStatus make_status(LiveRig& r, double period_s, bool take_recent) {
   if (r.mqtt) {
     const MqttStats m = r.mqtt->stats();
     s.mqtt_dropped = m.dropped_offline;
+    s.mqtt_denied = m.denied;
     s.mqtt_queued = m.queued;
   }
   // end_status is written by the session's on_end before session_ended is set.
@@ -177,25 +181,37 @@ Status run_live(std::vector<RigSpec> specs, const LiveOptions& options, KernelSe
     // A lab broker that restarts should see its rigs again within seconds.
     m.reconnect_min_s = 1;
     m.reconnect_max_s = 4;
+    m.log = [log, rig = r->spec.name](const std::string& line) { log("rig " + rig + ": " + line); };
     if (Status s = MqttPublisher::Create(m, &r->mqtt); !s.ok())
       return Status::Error("rig " + r->spec.name + ": " + s.message());
   }
   // A refusal (wrong password, a client the broker does not accept) is a setup error: stop
-  // before anything runs. An absent broker is retried while the rigs record locally.
+  // before anything runs. So is a broker that denies the rig its retained status, the first
+  // QoS 1 message (under the lab ACL: a login that is not the rig's name): such a rig could
+  // publish nothing. An absent broker is retried while the rigs record locally.
   for (auto& r : rigs) {
     if (!r->mqtt) continue;
-    switch (r->mqtt->wait_connected(3.0)) {
+    const std::string credentials = replace_rig(
+        r->spec.credentials.empty() ? options.credentials : r->spec.credentials, r->spec.name);
+    switch (r->mqtt->wait_connected(kSetupAnswerS)) {
       case MqttConnectOutcome::kConnected: break;
       case MqttConnectOutcome::kRefused:
-        return Status::Error("rig " + r->spec.name + ": " + r->mqtt->last_error() +
-                             " (credentials " +
-                             replace_rig(r->spec.credentials.empty() ? options.credentials
-                                                                     : r->spec.credentials,
-                                         r->spec.name) +
-                             ")");
+        return Status::Error("rig " + r->spec.name + ": " + r->mqtt->last_error() + " (credentials " +
+                             credentials + ")");
       case MqttConnectOutcome::kUnreachable:
         log("rig " + r->spec.name + ": no broker yet (" + r->mqtt->last_error() +
             "); recording locally and retrying");
+        continue;
+    }
+    r->last_status = make_status(*r, 0, true);
+    switch (r->mqtt->publish_confirmed(r->topic_status, status_json(r->last_status), true, kSetupAnswerS)) {
+      case MqttPublishOutcome::kAccepted: break;
+      case MqttPublishOutcome::kDenied:
+        return Status::Error("rig " + r->spec.name + ": " + r->mqtt->last_denial() + " (credentials " +
+                             credentials + "; the lab ACL lets a user publish only under " +
+                             options.topic_root + "/<its username>/)");
+      case MqttPublishOutcome::kNoAnswer:
+        log("rig " + r->spec.name + ": no answer from the broker to the first status yet; going on");
         break;
     }
   }
@@ -442,6 +458,7 @@ Status run_live(std::vector<RigSpec> specs, const LiveOptions& options, KernelSe
     if (r.mqtt) {
       const MqttStats m = r.mqtt->stats();
       final_status.mqtt_dropped = m.dropped_offline;
+      final_status.mqtt_denied = m.denied;
       final_status.mqtt_queued = m.queued;
     }
     r.report->status = final_status;

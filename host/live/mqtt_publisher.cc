@@ -1,6 +1,8 @@
 // MQTT publishing through libmosquitto: its network thread (mosquitto_loop_start) connects,
 // reconnects with back-off and resends unacknowledged QoS 1 messages; this file adds the
 // bounded queue for messages published while disconnected, keeps their order, and counts.
+// It speaks MQTT v5: a v3.1.1 broker acknowledges a publish its ACL denies like any other, a
+// v5 one says so in the PUBACK's reason code (Mosquitto 2.0: 0x87 Not authorized).
 #include "host/live/mqtt_publisher.h"
 
 #include <unistd.h>
@@ -11,9 +13,11 @@
 #include <deque>
 #include <fstream>
 #include <mutex>
+#include <map>
 #include <set>
 
 #include <mosquitto.h>
+#include <mqtt_protocol.h>
 
 namespace gazeflow {
 
@@ -27,6 +31,19 @@ struct Message {
 
 std::once_flag lib_once;
 
+// MQTT v5 reason codes below 0x80 are successes (0x10 "No matching subscribers" among them).
+bool is_refusal(int reason_code) { return reason_code >= 0x80; }
+
+Status check_message(const std::string& topic, const std::string& payload, int qos) {
+  if (qos != 0 && qos != 1) return Status::Error("MQTT: QoS must be 0 or 1 (got " + std::to_string(qos) + ")");
+  if (mosquitto_pub_topic_check(topic.c_str()) != MOSQ_ERR_SUCCESS)
+    return Status::Error("MQTT: bad topic '" + topic + "'");
+  if (payload.size() > 268435455u)  // the MQTT limit
+    return Status::Error("MQTT: a " + std::to_string(payload.size()) + "-byte message for '" + topic +
+                         "' exceeds MQTT's 256 MiB");
+  return Status::Ok();
+}
+
 }  // namespace
 
 struct MqttPublisher::Impl {
@@ -37,16 +54,21 @@ struct MqttPublisher::Impl {
   bool connected = false;
   bool refused = false;  // the broker answered a connection attempt with a refusal
   std::deque<Message> pending;  // QoS 1, waiting for a connection, oldest first
-  std::set<int> unacked;        // mids of QoS 1 messages handed to libmosquitto
+  std::map<int, std::string> unacked;  // mid -> topic of QoS 1 messages handed to libmosquitto
   MqttStats stats;
   std::string error;
+  std::string denial;                  // the last one
+  std::set<std::string> denied_topics;  // each is logged once
+  // publish_confirmed's message: its mid once sent, and the broker's reason code once answered.
+  int confirm_mid = -1, confirm_reason = -1;
 
   // Hands one message to libmosquitto (mutex held). MOSQ_ERR_NO_CONN: not sent.
-  int send_locked(const Message& m) {
+  int send_locked(const Message& m, int* mid_out = nullptr) {
     int mid = 0;
     const int rc = mosquitto_publish(mosq, &mid, m.topic.c_str(), static_cast<int>(m.payload.size()),
                                      m.payload.data(), m.qos, m.retain);
-    if (rc == MOSQ_ERR_SUCCESS && m.qos == 1) unacked.insert(mid);
+    if (rc == MOSQ_ERR_SUCCESS && m.qos == 1) unacked[mid] = m.topic;
+    if (mid_out) *mid_out = rc == MOSQ_ERR_SUCCESS ? mid : -1;
     return rc;
   }
   void enqueue_locked(Message m) {
@@ -64,11 +86,34 @@ struct MqttPublisher::Impl {
     }
   }
 
+  // publish() with the mutex held; `sent_mid`: the mid when handed to libmosquitto now, else -1.
+  Status publish_locked(Message m, int* sent_mid) {
+    ++stats.published;
+    if (sent_mid) *sent_mid = -1;
+    // Behind queued messages a new one waits its turn, so that order holds.
+    if (connected && (m.qos == 0 || pending.empty())) {
+      const int rc = send_locked(m, sent_mid);
+      if (rc == MOSQ_ERR_SUCCESS) return Status::Ok();
+      if (rc != MOSQ_ERR_NO_CONN && rc != MOSQ_ERR_CONN_LOST)
+        return Status::Error("MQTT publish to '" + m.topic + "': " + mosquitto_strerror(rc));
+    }
+    if (m.qos == 0) {
+      ++stats.dropped_offline;
+    } else {
+      enqueue_locked(std::move(m));
+      drain_locked();
+    }
+    return Status::Ok();
+  }
+
   static void on_connect(mosquitto*, void* obj, int rc) {
     auto* self = static_cast<Impl*>(obj);
     std::lock_guard<std::mutex> lock(self->mutex);
     if (rc != 0) {
-      self->error = std::string("broker refused the connection: ") + mosquitto_connack_string(rc);
+      // An MQTT v5 CONNACK carries a reason code (0x87 Not authorized for a wrong password);
+      // below 0x80 it can only be a v3.1.1 return code.
+      self->error = std::string("broker refused the connection: ") +
+                    (is_refusal(rc) ? mosquitto_reason_string(rc) : mosquitto_connack_string(rc));
       self->refused = true;
       self->changed.notify_all();
       return;
@@ -88,12 +133,26 @@ struct MqttPublisher::Impl {
     if (rc != 0 && self->error.empty())
       self->error = std::string("connection to the broker lost: ") + mosquitto_strerror(rc);
   }
-  static void on_publish(mosquitto*, void* obj, int mid) {
+  // A QoS 1 message's PUBACK (with its reason code), or a QoS 0 message written out (0).
+  static void on_publish(mosquitto*, void* obj, int mid, int reason_code, const mosquitto_property*) {
     auto* self = static_cast<Impl*>(obj);
-    std::lock_guard<std::mutex> lock(self->mutex);
-    self->unacked.erase(mid);
-    ++self->stats.delivered;
-    self->changed.notify_all();
+    std::string line;
+    {
+      std::lock_guard<std::mutex> lock(self->mutex);
+      const auto it = self->unacked.find(mid);
+      if (mid == self->confirm_mid) self->confirm_reason = reason_code;
+      if (is_refusal(reason_code)) {
+        const std::string topic = it != self->unacked.end() ? it->second : "?";
+        ++self->stats.denied;
+        self->denial = "broker denied publishing to '" + topic + "': " + mosquitto_reason_string(reason_code);
+        if (self->denied_topics.insert(topic).second) line = self->denial;
+      } else {
+        ++self->stats.delivered;
+      }
+      if (it != self->unacked.end()) self->unacked.erase(it);
+      self->changed.notify_all();
+    }
+    if (!line.empty() && self->options.log) self->options.log(line);
   }
 };
 
@@ -170,8 +229,9 @@ Status MqttPublisher::Create(const MqttOptions& options, std::unique_ptr<MqttPub
   Impl& p = *publisher->impl_;
   mosquitto_connect_callback_set(p.mosq, &Impl::on_connect);
   mosquitto_disconnect_callback_set(p.mosq, &Impl::on_disconnect);
-  mosquitto_publish_callback_set(p.mosq, &Impl::on_publish);
-  int rc = MOSQ_ERR_SUCCESS;
+  mosquitto_publish_v5_callback_set(p.mosq, &Impl::on_publish);
+  int rc = mosquitto_int_option(p.mosq, MOSQ_OPT_PROTOCOL_VERSION, MQTT_PROTOCOL_V5);
+  if (rc != MOSQ_ERR_SUCCESS) return Status::Error(std::string("MQTT v5: ") + mosquitto_strerror(rc));
   if (!user.empty()) rc = mosquitto_username_pw_set(p.mosq, user.c_str(), password.c_str());
   if (rc != MOSQ_ERR_SUCCESS) return Status::Error(std::string("MQTT credentials: ") + mosquitto_strerror(rc));
   if (options.tls) {
@@ -204,30 +264,10 @@ Status MqttPublisher::Create(const MqttOptions& options, std::unique_ptr<MqttPub
 }
 
 Status MqttPublisher::publish(const std::string& topic, const std::string& payload, int qos, bool retain) {
-  if (qos != 0 && qos != 1) return Status::Error("MQTT: QoS must be 0 or 1 (got " + std::to_string(qos) + ")");
-  if (mosquitto_pub_topic_check(topic.c_str()) != MOSQ_ERR_SUCCESS)
-    return Status::Error("MQTT: bad topic '" + topic + "'");
-  if (payload.size() > 268435455u)  // the MQTT limit
-    return Status::Error("MQTT: a " + std::to_string(payload.size()) + "-byte message for '" + topic +
-                         "' exceeds MQTT's 256 MiB");
+  if (Status s = check_message(topic, payload, qos); !s.ok()) return s;
   Impl& p = *impl_;
   std::lock_guard<std::mutex> lock(p.mutex);
-  ++p.stats.published;
-  Message m{topic, payload, qos, retain};
-  // Behind queued messages a new one waits its turn, so that order holds.
-  if (p.connected && (qos == 0 || p.pending.empty())) {
-    const int rc = p.send_locked(m);
-    if (rc == MOSQ_ERR_SUCCESS) return Status::Ok();
-    if (rc != MOSQ_ERR_NO_CONN && rc != MOSQ_ERR_CONN_LOST)
-      return Status::Error("MQTT publish to '" + topic + "': " + mosquitto_strerror(rc));
-  }
-  if (qos == 0) {
-    ++p.stats.dropped_offline;
-  } else {
-    p.enqueue_locked(std::move(m));
-    p.drain_locked();
-  }
-  return Status::Ok();
+  return p.publish_locked(Message{topic, payload, qos, retain}, nullptr);
 }
 
 bool MqttPublisher::flush(double timeout_s) {
@@ -246,6 +286,23 @@ MqttConnectOutcome MqttPublisher::wait_connected(double timeout_s) {
   return p.refused ? MqttConnectOutcome::kRefused : MqttConnectOutcome::kUnreachable;
 }
 
+MqttPublishOutcome MqttPublisher::publish_confirmed(const std::string& topic, const std::string& payload,
+                                                    bool retain, double timeout_s) {
+  if (!check_message(topic, payload, 1).ok()) return MqttPublishOutcome::kNoAnswer;
+  Impl& p = *impl_;
+  std::unique_lock<std::mutex> lock(p.mutex);
+  int mid = -1;
+  if (!p.publish_locked(Message{topic, payload, 1, retain}, &mid).ok() || mid < 0)
+    return MqttPublishOutcome::kNoAnswer;  // queued behind others, or for a connection to come
+  p.confirm_mid = mid;
+  p.confirm_reason = -1;
+  p.changed.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return p.confirm_reason >= 0; });
+  const int reason = p.confirm_reason;
+  p.confirm_mid = -1;
+  if (reason < 0) return MqttPublishOutcome::kNoAnswer;
+  return is_refusal(reason) ? MqttPublishOutcome::kDenied : MqttPublishOutcome::kAccepted;
+}
+
 MqttStats MqttPublisher::stats() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   MqttStats s = impl_->stats;
@@ -257,6 +314,11 @@ MqttStats MqttPublisher::stats() const {
 std::string MqttPublisher::last_error() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->error;
+}
+
+std::string MqttPublisher::last_denial() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->denial;
 }
 
 }  // namespace gazeflow

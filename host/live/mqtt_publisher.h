@@ -1,6 +1,7 @@
 // Publishes gazeflow's results to an MQTT broker (Eclipse Mosquitto's client library) without
 // ever blocking the caller on the network, and without losing QoS 1 messages while the broker
 // is away: they wait in a bounded queue and go out, in order, when the connection is back.
+// MQTT v5, so that a QoS 1 message the broker refuses (its ACL) is known and counted.
 //
 //   MqttOptions o;  parse_mqtt_url("mqtt://127.0.0.1:1883", &o);  o.credentials_file = "...";
 //   std::unique_ptr<MqttPublisher> mqtt;  MqttPublisher::Create(o, &mqtt);
@@ -8,6 +9,7 @@
 //   mqtt->flush(5.0);  // before exit: wait until the broker has acknowledged every QoS 1 message
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -30,6 +32,9 @@ struct MqttOptions {
   size_t max_queued = 10000;
   // Last will, sent by the broker if this client vanishes (empty topic: none). Retained.
   std::string will_topic, will_payload;
+  // Lines for a person: the first denial of each topic (topic and the broker's reason). Called
+  // on libmosquitto's network thread, with no lock of the publisher held.
+  std::function<void(const std::string&)> log;
 };
 
 // "mqtt://HOST[:PORT]" (default port 1883) or "mqtts://HOST[:PORT]" (TLS, default 8883).
@@ -37,7 +42,11 @@ Status parse_mqtt_url(const std::string& url, MqttOptions* options);
 
 struct MqttStats {
   int64_t published = 0;         // publish() calls accepted
-  int64_t delivered = 0;         // QoS 1 messages the broker acknowledged, QoS 0 ones sent
+  int64_t delivered = 0;         // QoS 1 messages the broker accepted, QoS 0 ones sent
+  // QoS 1 messages the broker acknowledged with a refusal (an MQTT v5 PUBACK reason >= 0x80:
+  // "Not authorized" from its ACL, a quota): acknowledged, so never resent, and not delivered.
+  // QoS 0 messages get no acknowledgement: a broker drops a denied one unseen (docs/live.md).
+  int64_t denied = 0;
   int64_t queued = 0;            // QoS 1 messages waiting for a connection now
   int64_t dropped_offline = 0;   // QoS 0 messages published while disconnected
   int64_t dropped_overflow = 0;  // QoS 1 messages dropped because the queue was full
@@ -46,6 +55,9 @@ struct MqttStats {
 };
 
 enum class MqttConnectOutcome { kConnected, kRefused, kUnreachable };
+// What the broker answered to one QoS 1 message: accepted, denied, or nothing in time (not
+// connected, or no acknowledgement within the wait).
+enum class MqttPublishOutcome { kAccepted, kDenied, kNoAnswer };
 
 class MqttPublisher {
  public:
@@ -66,9 +78,17 @@ class MqttPublisher {
   // of the client id): what a command checks before it starts, to fail fast on a wrong
   // password while an absent broker is only retried.
   MqttConnectOutcome wait_connected(double timeout_s);
+  // Publishes one QoS 1 message and waits up to `timeout_s` for the broker's answer: what a
+  // command checks before it starts, to fail fast when the broker's ACL denies the client its
+  // topics (a login that is not the rig's name). Not connected now: queued as publish() does,
+  // kNoAnswer at once.
+  MqttPublishOutcome publish_confirmed(const std::string& topic, const std::string& payload, bool retain,
+                                       double timeout_s);
   MqttStats stats() const;
   // Why the last connection attempt failed or the connection dropped ("" while it is fine).
   std::string last_error() const;
+  // The last denial: "broker denied publishing to 'TOPIC': REASON" ("" while there was none).
+  std::string last_denial() const;
 
   struct Impl;  // libmosquitto state (mqtt_publisher.cc)
 

@@ -5,9 +5,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -138,25 +141,50 @@ void evaluate_output(const std::string& session_dir, const std::string& out_dir)
   check(evaluate(session_dir, out_dir, &report));
 }
 
-// An 8-bit image from numpy: H x W grey, or H x W x 3 (BGR, as OpenCV reads it) made grey.
-cv::Mat grey(const py::array& a, const char* which) {
+// An 8-bit image from numpy, H x W grey or H x W x 3 (BGR, as OpenCV reads it): its
+// {H, W}, checked before any cv::Mat is made (numpy's sizes are 64-bit, cv::Mat's int).
+std::pair<py::ssize_t, py::ssize_t> image_size(const py::array& a, const char* which) {
   if (a.dtype().kind() != 'u' || a.itemsize() != 1)
     throw py::value_error(std::string("gazeflow: the ") + which + " image must be uint8");
-  const auto arr = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(a);
-  if (arr.ndim() == 2) {
-    return cv::Mat(static_cast<int>(arr.shape(0)), static_cast<int>(arr.shape(1)), CV_8UC1,
-                   const_cast<uint8_t*>(arr.data()))
-        .clone();
-  }
-  if (arr.ndim() == 3 && arr.shape(2) == 3) {
-    cv::Mat bgr(static_cast<int>(arr.shape(0)), static_cast<int>(arr.shape(1)), CV_8UC3,
-                const_cast<uint8_t*>(arr.data()));
-    cv::Mat g;
-    cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
-    return g;
-  }
+  if (a.ndim() == 2 || (a.ndim() == 3 && a.shape(2) == 3)) return {a.shape(0), a.shape(1)};
   throw py::value_error(std::string("gazeflow: the ") + which +
                         " image must be H x W (grey) or H x W x 3 (BGR)");
+}
+
+// The image as grey, once image_size() and the rig's size accepted it.
+cv::Mat grey(const py::array& a) {
+  const auto arr = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(a);
+  const int rows = static_cast<int>(arr.shape(0)), cols = static_cast<int>(arr.shape(1));
+  if (arr.ndim() == 2)
+    return cv::Mat(rows, cols, CV_8UC1, const_cast<uint8_t*>(arr.data())).clone();
+  cv::Mat g;
+  cv::cvtColor(cv::Mat(rows, cols, CV_8UC3, const_cast<uint8_t*>(arr.data())), g,
+               cv::COLOR_BGR2GRAY);
+  return g;
+}
+
+// The largest frame number Tracker.process takes (docs/python.md): that of a session's file
+// names (at most 9 digits, host/io/session_reader.cc). The engine numbers frames with int and
+// adds to them (the next frame, a bundle adjustment due a few frames later), so a limit well
+// below INT_MAX keeps that arithmetic in range.
+constexpr int64_t kMaxFrame = 999'999'999;
+
+[[noreturn]] void frame_out_of_range(const std::string& frame) {
+  throw py::value_error("gazeflow: frame " + frame + " is out of range (frame numbers are 0 to " +
+                        std::to_string(kMaxFrame) + ")");
+}
+
+// `frame=` of Tracker.process as a 64-bit number: any Python integer (numpy's too, through
+// __index__), range-checked here rather than wrapped or refused as a type mismatch.
+std::optional<int64_t> frame_number(const py::object& frame) {
+  if (frame.is_none()) return std::nullopt;
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(frame.ptr()));
+  if (!index) throw py::error_already_set();  // TypeError: not an integer
+  int overflow = 0;
+  const long long n = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (n == -1 && PyErr_Occurred()) throw py::error_already_set();
+  if (overflow != 0 || n < 0 || n > kMaxFrame) frame_out_of_range(py::str(index));
+  return n;
 }
 
 // gazeflow.Tracker: the per-frame pipeline of one rig, fed frame by frame from Python.
@@ -185,24 +213,30 @@ class Tracker {
     if (tracker_) (void)tracker_->release(kernel());  // the atlas goes with the kernels anyway
   }
 
-  py::dict process(const py::array& left, const py::array& right, std::optional<int> frame,
+  py::dict process(const py::array& left, const py::array& right, const py::object& frame,
                    std::optional<double> time_s) {
-    StereoFrame f;
-    f.left = grey(left, "left");
-    f.right = grey(right, "right");
-    if (f.left.size() != f.right.size())
+    // The order is checked in 64 bits, before the number is narrowed to the engine's int.
+    const int64_t index = frame_number(frame).value_or(next_frame_);
+    if (index > kMaxFrame) frame_out_of_range(std::to_string(index));  // after kMaxFrame itself
+    if (index < next_frame_)
+      throw py::value_error("gazeflow: frames must come in increasing order (got " +
+                            std::to_string(index) + " after " + std::to_string(next_frame_ - 1) + ")");
+    if (time_s && !std::isfinite(*time_s))
+      throw py::value_error("gazeflow: time_s must be a finite number of seconds");
+    const auto [rows, cols] = image_size(right, "right");
+    if (image_size(left, "left") != std::pair(rows, cols))
       throw py::value_error("gazeflow: the left and right images differ in size");
-    if (f.right.cols != rig_.image_width || f.right.rows != rig_.image_height)
-      throw py::value_error("gazeflow: the images are " + std::to_string(f.right.cols) + "x" +
-                            std::to_string(f.right.rows) + ", rig.yml says " +
+    if (cols != rig_.image_width || rows != rig_.image_height)
+      throw py::value_error("gazeflow: the images are " + std::to_string(cols) + "x" +
+                            std::to_string(rows) + ", rig.yml says " +
                             std::to_string(rig_.image_width) + "x" +
                             std::to_string(rig_.image_height));
-    f.index = frame.value_or(next_frame_);
-    if (f.index < next_frame_)
-      throw py::value_error("gazeflow: frames must come in increasing order (got " +
-                            std::to_string(f.index) + " after " + std::to_string(next_frame_ - 1) + ")");
-    f.time_s = time_s.value_or(f.index / (rig_.fps > 0 ? rig_.fps : 30.0));
-    next_frame_ = f.index + 1;
+    StereoFrame f;
+    f.left = grey(left);
+    f.right = grey(right);
+    f.index = static_cast<int>(index);  // <= kMaxFrame
+    f.time_s = time_s.value_or(static_cast<double>(index) / (rig_.fps > 0 ? rig_.fps : 30.0));
+    next_frame_ = index + 1;
     FrameResult result;
     {
       py::gil_scoped_release unlocked;
@@ -246,7 +280,7 @@ class Tracker {
   std::unique_ptr<NccKernel> ncc_;
   std::unique_ptr<ProjectionKernel> projections_;
   std::unique_ptr<FaceTracker> tracker_;
-  int next_frame_ = 0;
+  int64_t next_frame_ = 0;  // 64-bit: one past kMaxFrame still compares right
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "engine/analytics/event.h"
+#include "host/io/quote.h"
 #include "host/report/charts.h"
 
 namespace gazeflow::report {
@@ -34,19 +35,22 @@ Page batch_page(const std::string& root, const std::vector<BatchSession>& sessio
     const double pose_pct = e.has_summary && e.frames > 0 ? 100.0 * e.frames_with_pose / e.frames
                                                           : std::nan("");
     const double prc = 100 * number(at(st, "prc"));
-    ds.add_row({CsvDataset::str(e.name), CsvDataset::num(prc, 2),
+    ds.add_row({quote::csv_field(e.name), CsvDataset::num(prc, 2),
                 CsvDataset::num(e.has_summary ? e.fps : std::nan(""), 2)});
     int events = 0;
     if (const json::Value* c = at(st, "event_counts"))
       for (const char* k : event_kind::kAll) {
         const double v = number(c->find(k));
         if (!(v > 0)) continue;
-        ev.add_row({CsvDataset::str(e.name), k, CsvDataset::num(v, 0)});
+        ev.add_row({quote::csv_field(e.name), k, CsvDataset::num(v, 0)});
         events += static_cast<int>(v);
       }
-    const std::string name = s.link.empty()
-                                 ? escape(e.name)
-                                 : "<a href=\"" + escape(s.link) + "\">" + escape(e.name) + "</a>";
+    // The link is a URL: each segment percent-encoded and "./" in front, so that a folder
+    // named "javascript:alert(1)" is a relative path and not a scheme (quote::relative_url).
+    const std::string name =
+        s.link.empty() ? escape(e.name)
+                       : "<a href=\"" + quote::html(quote::relative_url(s.link)) + "\">" +
+                             escape(e.name) + "</a>";
     auto td = [](const std::string& v) { return "<td class=\"num\">" + escape(v) + "</td>"; };
     rows += "<tr><td>" + name + "</td><td class=\"status-" + escape(e.status) + "\">" +
             escape(e.status) + "</td>" + td(e.has_summary ? std::to_string(e.frames) : "–") +

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "host/io/quote.h"
 #include "host/report/report_assets.h"
 
 namespace gazeflow::report {
@@ -61,21 +62,7 @@ std::string library_versions() {
 
 }  // namespace
 
-std::string escape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string escape(const std::string& s) { return quote::html(s); }
 
 std::string table(const std::vector<std::string>& header,
                   const std::vector<std::vector<std::string>>& rows,

@@ -43,7 +43,7 @@ struct Page {
 // or an embedded asset is missing (a broken build).
 Status render_page(const Page& page, std::string* html);
 
-// HTML text escaping (&, <, >, ", ').
+// HTML text and attribute escaping (&, <, >, ", '): quote::html (host/io/quote.h).
 std::string escape(const std::string& s);
 // A table: header cells and rows of cells (text, escaped here). Columns listed in `numeric`
 // are right-aligned.

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "host/eval/evaluator.h"
+#include "host/eval/run_output_check.h"
 #include "host/io/csv.h"
 #include "host/io/events_csv.h"
 #include "host/io/output_files.h"
@@ -47,8 +48,10 @@ Status load_session_inputs(const std::string& out_dir, const SessionInputOptions
   if (!in->summary.is_object()) return Status::Error(summary + ": not a JSON object");
   if (Status s = read_poses_csv(out_dir + "/" + output_files::kPoses, &in->poses); !s.ok())
     return s;
+  // The report's tables and timeline read these counts (init_frame as an int).
+  if (Status s = check_summary_numbers(in->summary, summary); !s.ok()) return s;
   const json::Value* frames = in->summary.find("frames");
-  if (complete(in->summary) && frames && frames->is_number() &&
+  if (complete(in->summary) && frames &&
       static_cast<double>(in->poses.size()) != frames->number)
     return Status::Error(out_dir + "/" + output_files::kPoses + ": " +
                          std::to_string(in->poses.size()) + " rows, but summary.json counts " +

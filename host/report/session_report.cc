@@ -63,8 +63,9 @@ void head_section(const SessionInputs& in, Page* p) {
   s.chart("head");
   p->sections.push_back(std::move(s));
 
-  const double init_v = number(in.summary.find("init_frame"));
-  const int init = std::isnan(init_v) ? -1 : static_cast<int>(init_v);  // -1: no model
+  // -1: no model (also for null). load_session_inputs checked the range: no cast of 1e300.
+  int init = -1;
+  (void)json::get_int(in.summary, "init_frame", json::kFrameOrNone, "summary.json", &init);
   CsvDataset tracking({{"start", kNum}, {"end", kNum}, {"state", kStr}});
   runs<PoseRow>(in.poses, in.frame_period_s,
                 [&](const PoseRow& r) -> std::string {

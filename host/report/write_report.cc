@@ -7,6 +7,7 @@
 #include "host/io/atomic_file.h"
 #include "host/io/output_files.h"
 #include "host/report/batch_report.h"
+#include "host/report/report_target.h"
 #include "host/report/session_report.h"
 
 namespace gazeflow::report {
@@ -73,6 +74,7 @@ Status write_batch_report(const std::string& root, const SessionInputOptions& op
         return Status::Error(e.name + ": " + s.message());
       size_t bytes = 0;
       const std::string page = out + "/report.html";
+      if (Status s = check_replaceable_report(page); !s.ok()) return s;
       if (Status s = write_page(session_page(in), page, &bytes); !s.ok())
         return Status::Error(e.name + ": " + s.message());
       ++stats->sessions;

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <set>
 
 #include "engine/analytics/event.h"
 #include "host/eval/run_output_check.h"
@@ -10,8 +12,11 @@
 #include "host/io/csv.h"
 #include "host/io/json.h"
 #include "host/io/output_files.h"
+#include "host/run/complete_output.h"
 #include "host/run/manifest.h"
 #include "host/run/output_names.h"
+#include "host/run/run_options.h"
+#include "host/run/session_runner.h"
 
 namespace gazeflow {
 
@@ -31,7 +36,7 @@ std::string row_of(const BatchEntry& e) {
   std::string r = field(e.name) + "," + field(e.session) + "," + e.status + "," +
                   std::to_string(e.exit_code);
   json::Value sum;
-  const bool have = (e.status == "done" || e.status == "skipped" || e.status == "no_face") &&
+  const bool have = (e.status == "done" || e.status == "no_face") &&
                     json::parse_file(e.output + "/" + output_files::kSummary, &sum).ok();
   const json::Value* st = have ? sum.find("statistics") : nullptr;
   auto cell = [&](const json::Value* v) {
@@ -58,6 +63,46 @@ std::string sessions_csv_header() {
   return h;
 }
 
+namespace {
+
+// The run options the job's tasks ran with, rebuilt from job.json's "batch_args" (the
+// options gazeflow slurm passed on), as the record summary.json keeps.
+Status job_options(const json::Value& job, const std::string& where, RunOptionsRecord* out) {
+  const json::Value* list = job.find("batch_args");
+  std::map<std::string, std::string> given;
+  if (list) {
+    const std::set<std::string> flags(run_flag_names().begin(), run_flag_names().end());
+    for (size_t i = 0; i < list->array.size(); ++i) {
+      const json::Value& a = list->array[i];
+      if (a.type != json::Value::Type::kString || a.string.rfind("--", 0) != 0)
+        return Status::Error(where + ": 'batch_args' must be --name [value] strings");
+      const std::string name = a.string.substr(2);
+      if (flags.count(name)) {
+        given[name] = "";
+      } else if (i + 1 < list->array.size() &&
+                 list->array[i + 1].type == json::Value::Type::kString) {
+        given[name] = list->array[++i].string;
+      } else {
+        return Status::Error(where + ": 'batch_args' option --" + name + " has no value");
+      }
+    }
+  }
+  RunOptions o;
+  Status s = parse_run_options(
+      [&](const std::string& k) -> std::optional<std::string> {
+        auto it = given.find(k);
+        if (it == given.end()) return std::nullopt;
+        return it->second;
+      },
+      &o);
+  if (s.ok()) s = load_run_tasks(&o);
+  if (!s.ok()) return Status::Error(where + ": " + s.message());
+  *out = options_record(o);
+  return Status::Ok();
+}
+
+}  // namespace
+
 Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* entries) {
   namespace fs = std::filesystem;
   const std::string dir = root + "/slurm";
@@ -69,6 +114,8 @@ Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* ent
   const double tasks = number(job.find("tasks"));
   if (std::isnan(tasks) || tasks < 1 || tasks > 100000)
     return Status::Error(dir + "/job.json: key 'tasks' must be a positive count");
+  RunOptionsRecord options;
+  if (Status s = job_options(job, dir + "/job.json", &options); !s.ok()) return s;
 
   // What the tasks reported, by output name. A task file that exists must parse: a broken
   // one is an error, not a missing task.
@@ -81,38 +128,52 @@ Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* ent
     if (Status s = json::parse_file(path, &doc); !s.ok()) return s;
     if (const json::Value* list = doc.find("sessions"))
       for (const json::Value& e : list->array) {
-        BatchEntry b = batch_entry_of(e);
+        BatchEntry b;
+        if (Status s = batch_entry_of(e, path, &b); !s.ok()) return s;
         reported[b.name] = std::move(b);
       }
   }
 
+  // "Done" is checked, not remembered: every session's output is verified now as batch's
+  // resume and `gazeflow eval` do (its input unchanged by content, the same options, every
+  // row there), whatever its task reported (docs/guarantees.md).
   const std::vector<std::string> names = unique_output_names(sessions);
   entries->clear();
   for (size_t i = 0; i < sessions.size(); ++i) {
     const std::string out = root + "/" + names[i];
-    if (auto it = reported.find(names[i]); it != reported.end()) {
-      entries->push_back(it->second);
-      continue;
-    }
     BatchEntry e;
+    const auto it = reported.find(names[i]);
+    const bool was_reported = it != reported.end();
+    if (was_reported) e = it->second;
     e.name = names[i];
     e.session = sessions[i];
+    const bool reported_finished =
+        was_reported && (e.status == "done" || e.status == "skipped" || e.status == "no_face");
+    if (was_reported && !reported_finished) {  // failed or interrupted: as its task said
+      entries->push_back(std::move(e));
+      continue;
+    }
+    std::string why;
+    json::Value sum;
+    if (is_complete_output(sessions[i], out, options, &why, &sum)) {
+      BatchEntry checked = e;
+      if (Status s = run_numbers_of(sum, out + "/" + output_files::kSummary, &checked); !s.ok())
+        return s;
+      checked.output = out;
+      checked.status = checked.init_frame < 0 ? "no_face" : "done";
+      checked.exit_code = checked.init_frame < 0 ? 3 : 0;
+      checked.error.clear();
+      entries->push_back(std::move(checked));
+      continue;
+    }
     e.output = out;
-    RunOutputInfo info;
-    if (check_run_summary(sessions[i], out, &info).ok()) {
-      json::Value sum;
-      if (Status s = json::parse_file(out + "/" + output_files::kSummary, &sum); !s.ok()) return s;
-      e.status = info.init_frame < 0 ? "no_face" : "done";
-      e.exit_code = info.init_frame < 0 ? 3 : 0;
-      e.has_summary = true;
-      e.frames = info.frames;
-      e.frames_with_pose = static_cast<int>(number(sum.find("frames_with_pose")));
-      e.init_frame = info.init_frame;
-      e.wall_s = number(sum.find("wall_s"));
-      e.fps = number(sum.find("fps"));
+    e.has_summary = false;
+    e.exit_code = 1;
+    if (reported_finished) {
+      e.status = "stale";
+      e.error = why + " (its task finished it, but it no longer holds: submit the job again)";
     } else {
       e.status = "missing";
-      e.exit_code = 1;
       e.error = sessions[i] + ": no task finished it (cancelled, failed before its end, or "
                 "still running): submit the job again";
     }

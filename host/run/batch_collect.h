@@ -9,8 +9,11 @@
 
 namespace gazeflow {
 
-// Every session of ROOT/slurm/manifest.txt, in order: as its task reported it, or, where no
-// task did, "done" when ROOT/NAME holds its finished run, else "missing" (its task was
+// Every session of ROOT/slurm/manifest.txt, in order. "done" (or "no_face") only when ROOT/NAME
+// is verified now to hold the finished run of the session's current input with the job's
+// options (is_complete_output, the checks of `gazeflow eval`), whatever a task reported;
+// "stale" when a task finished it but that no longer holds (input changed, output moved or
+// cut); "failed" / "interrupted" as its task reported; else "missing" (its task was
 // cancelled, failed before writing, or is still running). Writes both files atomically.
 Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* entries);
 

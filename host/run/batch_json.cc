@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "host/io/atomic_file.h"
 #include "host/io/json.h"
@@ -10,8 +11,6 @@
 
 namespace gazeflow {
 namespace {
-
-double number(const json::Value* v) { return v && v->is_number() ? v->number : std::nan(""); }
 
 std::string text(const json::Value* v) {
   return v && v->type == json::Value::Type::kString ? v->string : "";
@@ -62,25 +61,35 @@ std::string batch_json(const std::vector<BatchEntry>& entries) {
   return w.str();
 }
 
-BatchEntry batch_entry_of(const json::Value& e) {
+Status run_numbers_of(const json::Value& v, const std::string& where, BatchEntry* e) {
+  if (!v.find("frames")) return Status::Ok();
+  e->has_summary = true;
+  const json::Value* init = v.find("init_frame");
+  if (init && init->is_null()) e->init_frame = -1;  // a summary's "no model", as eval reads it
+  for (const auto& [key, out] : {std::pair<const char*, int*>{"frames", &e->frames},
+                                 {"frames_with_pose", &e->frames_with_pose}})
+    if (Status s = json::get_int(v, key, json::kFrameCount, where, out); !s.ok()) return s;
+  if (init && !init->is_null())
+    if (Status s = json::get_int(v, "init_frame", json::kFrameOrNone, where, &e->init_frame); !s.ok())
+      return s;
+  if (Status s = json::get_real(v, "wall_s", json::kSeconds, where, &e->wall_s); !s.ok()) return s;
+  return json::get_real(v, "fps", json::kRate, where, &e->fps);
+}
+
+Status batch_entry_of(const json::Value& e, const std::string& where, BatchEntry* out) {
   BatchEntry b;
   b.name = text(e.find("name"));
   b.session = text(e.find("session"));
   b.status = text(e.find("status"));
-  const double code = number(e.find("exit_code"));
-  b.exit_code = std::isnan(code) ? 1 : static_cast<int>(code);
+  b.exit_code = 1;  // an entry without one did not end well
   b.output = text(e.find("output"));
   b.error = text(e.find("error"));
-  if (e.find("frames")) {
-    b.has_summary = true;
-    b.frames = static_cast<int>(number(e.find("frames")));
-    b.frames_with_pose = static_cast<int>(number(e.find("frames_with_pose")));
-    const double init = number(e.find("init_frame"));
-    b.init_frame = std::isnan(init) ? -1 : static_cast<int>(init);
-    b.wall_s = number(e.find("wall_s"));
-    b.fps = number(e.find("fps"));
-  }
-  return b;
+  const std::string entry = where + ": session '" + b.name + "'";
+  if (Status s = json::get_int(e, "exit_code", json::kExitCode, entry, &b.exit_code); !s.ok())
+    return s;
+  if (Status s = run_numbers_of(e, entry, &b); !s.ok()) return s;
+  *out = std::move(b);
+  return Status::Ok();
 }
 
 Status read_batch_json(const std::string& path, std::vector<BatchEntry>* entries) {
@@ -92,7 +101,9 @@ Status read_batch_json(const std::string& path, std::vector<BatchEntry>* entries
   entries->clear();
   for (const json::Value& e : list->array) {
     if (!e.is_object()) return Status::Error(path + ": an entry of 'sessions' is not an object");
-    entries->push_back(batch_entry_of(e));
+    BatchEntry b;
+    if (Status s = batch_entry_of(e, path, &b); !s.ok()) return s;
+    entries->push_back(std::move(b));
   }
   return Status::Ok();
 }

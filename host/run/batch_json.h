@@ -28,7 +28,12 @@ std::string batch_status(int exit_code);
 
 std::string batch_json(const std::vector<BatchEntry>& entries);
 // One entry of a parsed batch.json's "sessions" array (absent keys stay at their defaults).
-BatchEntry batch_entry_of(const json::Value& e);
+// A number out of its range (docs/formats.md) is an error starting with `where`, the file:
+// "ROOT/batch.json: session 's1': 'frames' is 1e+300, not a frame count".
+Status batch_entry_of(const json::Value& e, const std::string& where, BatchEntry* out);
+// frames, frames_with_pose, init_frame, wall_s and fps (the keys summary.json and a
+// batch.json entry share) into `e`, range-checked; sets has_summary when `frames` is there.
+Status run_numbers_of(const json::Value& v, const std::string& where, BatchEntry* e);
 // Reads ROOT/batch.json back; errors name the file.
 Status read_batch_json(const std::string& path, std::vector<BatchEntry>* entries);
 Status write_batch_json(const std::string& path, const std::vector<BatchEntry>& entries);

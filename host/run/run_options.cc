@@ -117,7 +117,7 @@ Status load_run_tasks(RunOptions* o) {
   std::ifstream in(o->tasks_file, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  o->tasks_hash = fnv1a_hex(bytes.str());
+  o->tasks_hash = content_hash_hex(bytes.str());
   return Status::Ok();
 }
 

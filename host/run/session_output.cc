@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
+#include "host/io/json.h"
 #include "host/run/pose_row.h"
 
 namespace gazeflow {
@@ -47,6 +49,48 @@ void SessionOutput::release_marker() {
   marker_fd_ = -1;
 }
 
+namespace {
+
+// The first line of `path`, "" when it cannot be read.
+std::string first_line(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (in) std::getline(in, line);
+  return line;
+}
+
+// Whether `dir` is an earlier gazeflow run's output: its run marker, a poses.csv with our
+// header, or a summary.json of ours. Only then may its output files be removed or replaced.
+bool is_earlier_output(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(dir + "/" + output_files::kRunMarker, ec)) return true;
+  if (first_line(dir + "/" + output_files::kPoses).rfind(kPosesHeader, 0) == 0) return true;
+  json::Value summary;
+  return json::parse_file(dir + "/" + output_files::kSummary, &summary).ok() &&
+         summary.find("input") && summary.find("frames");
+}
+
+}  // namespace
+
+Status check_output_dir_writable(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return Status::Ok();
+  if (!fs::is_directory(dir, ec)) return Status::Error(dir + ": not a directory");
+  bool holds = false;
+  std::string which;
+  for (const char* name : {output_files::kPoses, output_files::kEvents, output_files::kSummary,
+                           output_files::kEval, output_files::kOpenFace})
+    if (fs::exists(fs::symlink_status(dir + "/" + name, ec)) && !holds) {
+      holds = true;
+      which = name;
+    }
+  if (holds && !is_earlier_output(dir))
+    return Status::Error(dir + " holds a " + which +
+                         " that no gazeflow run wrote: not overwritten (choose another output "
+                         "directory)");
+  return Status::Ok();
+}
+
 Status SessionOutput::open(const std::string& dir,
                            const std::optional<AnalyticsSetup>& analytics, double fps,
                            bool openface) {
@@ -56,6 +100,8 @@ Status SessionOutput::open(const std::string& dir,
   fs::create_directories(dir, ec);
   if (ec) return Status::Error(dir + ": cannot create output directory: " + ec.message());
   if (!fs::is_directory(dir, ec)) return Status::Error(dir + ": not a directory");
+  // Before the marker: a marker of our own would make any directory look like ours.
+  if (Status s = check_output_dir_writable(dir); !s.ok()) return s;
   if (Status s = take_marker(); !s.ok()) return s;
   // An earlier run's outputs never sit beside this run's: summary.json goes first, so that
   // from here on the directory reads as incomplete until commit().

@@ -27,6 +27,11 @@ struct AnalyticsSetup {
   std::vector<TaskInterval> tasks;  // --tasks
 };
 
+// An error when `dir` holds files of an output's names (poses.csv, events.csv, summary.json,
+// eval.json, openface.csv) that no gazeflow run wrote: a run never overwrites those
+// (docs/guarantees.md). An absent directory, or one without such files, is fine.
+Status check_output_dir_writable(const std::string& dir);
+
 class SessionOutput {
  public:
   SessionOutput() = default;

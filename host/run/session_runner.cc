@@ -10,6 +10,7 @@
 #include "graph/session_graph.h"
 #include "graph/tracker_processor.h"
 #include "host/io/atomic_file.h"
+#include "host/io/path_safety.h"
 #include "host/io/session_reader.h"
 #include "host/io/session_fingerprint.h"
 #include "host/io/zones_yaml.h"
@@ -158,7 +159,7 @@ static void finalize(Running& r, NccKernel& shared_kernel, const RunOptions& opt
   rep.summary_written = r.output.committed();
   const bool finished_run = rep.exit_code == kExitOk || rep.exit_code == kExitNoFace;
   if (rep.summary_written && finished_run && !r.final_dir.empty()) {
-    if (Status s = replace_directory(rep.out_dir, r.final_dir); !s.ok()) {
+    if (Status s = replace_output_directory(rep.out_dir, r.final_dir); !s.ok()) {
       rep.exit_code = kExitBadInput;
       rep.message = s.message();
     } else {
@@ -187,7 +188,12 @@ Status run_sessions(const std::vector<SessionJob>& jobs, const RunOptions& optio
     auto r = std::make_unique<Running>();
     r->report = &rep;
     r->final_dir = jobs[i].final_dir;
-    Status s = fingerprint_session(jobs[i].session_dir, &rep.summary.input);
+    // Every front end checks this first (a usage error); here it guards the library's
+    // callers too (the Python module, the demo): no output over or inside its input.
+    Status s = check_output_apart(jobs[i].out_dir, "the output", jobs[i].session_dir, "the session");
+    if (s.ok() && !jobs[i].final_dir.empty())
+      s = check_output_apart(jobs[i].final_dir, "the output", jobs[i].session_dir, "the session");
+    if (s.ok()) s = fingerprint_session(jobs[i].session_dir, &rep.summary.input);
     if (s.ok()) s = r->reader.open(jobs[i].session_dir, options.allow_gaps);
     // Chapter 6 classifies the gaze against the session's zones (or the default cabin).
     TrackerOptions session_tracker = tracker;

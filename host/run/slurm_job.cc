@@ -8,17 +8,47 @@
 
 #include "host/io/atomic_file.h"
 #include "host/io/json.h"
+#include "host/io/quote.h"
 #include "host/run/batch_share.h"
+#include "host/run/manifest.h"
 
 namespace gazeflow {
 
-std::string shell_quote(const std::string& s) {
-  std::string o = "'";
-  for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return o + "'";
+namespace {
+
+Status no_nul(const char* what, const std::string& v) {
+  if (v.find('\0') == std::string::npos) return Status::Ok();
+  return Status::Error(std::string(what) + " \"" + quote::c_escape(v) + "\": holds a NUL byte");
 }
 
-std::string slurm_script(const SlurmJobSpec& spec, int tasks) {
+}  // namespace
+
+Status check_slurm_spec(const SlurmJobSpec& spec) {
+  if (spec.sessions.empty()) return Status::Error("the job has no session");
+  if (spec.sessions_per_task < 1 || spec.cpus_per_task < 1)
+    return Status::Error("--sessions-per-task and --cpus-per-task must be >= 1");
+  if (spec.root.empty() || spec.root[0] != '/')
+    return Status::Error("-o \"" + quote::c_escape(spec.root) + "\": ROOT must be an absolute path");
+  if (spec.gazeflow.empty() || spec.gazeflow[0] != '/')
+    return Status::Error("the gazeflow binary \"" + quote::c_escape(spec.gazeflow) +
+                         "\": not an absolute path");
+  // ROOT/slurm/task-%a.log is --output: a filename pattern, where '%' is Slurm's.
+  if (Status s = quote::sbatch_value("-o", spec.root, quote::SbatchValue::kFilename); !s.ok())
+    return s;
+  if (!spec.partition.empty())
+    if (Status s = quote::sbatch_value("--partition", spec.partition); !s.ok()) return s;
+  if (!spec.time_limit.empty())
+    if (Status s = quote::sbatch_value("--time", spec.time_limit); !s.ok()) return s;
+  // Everything else goes through quote::shell, which passes any byte but NUL.
+  if (Status s = no_nul("the gazeflow binary", spec.gazeflow); !s.ok()) return s;
+  for (const std::string& a : spec.batch_args)
+    if (Status s = no_nul("the run option", a); !s.ok()) return s;
+  std::string manifest;
+  return resolved_list(spec.sessions, &manifest);
+}
+
+Status slurm_script(const SlurmJobSpec& spec, int tasks, std::string* script) {
+  if (Status st = check_slurm_spec(spec); !st.ok()) return st;
   const std::string dir = spec.root + "/slurm";
   std::string s = "#!/bin/bash\n";
   s += "# Written by gazeflow slurm: " + std::to_string(spec.sessions.size()) + " sessions in " +
@@ -26,7 +56,8 @@ std::string slurm_script(const SlurmJobSpec& spec, int tasks) {
        std::to_string(spec.sessions_per_task) + ".\n";
   s += "# Each task is a resumable gazeflow batch over its share: submitting this script again\n";
   s += "# redoes only what is not finished. Then: gazeflow slurm --collect " +
-       shell_quote(spec.root) + "\n";
+       quote::shell(spec.root) + "\n";
+  // The values of these lines were checked by check_slurm_spec (quote::sbatch_value).
   s += "#SBATCH --job-name=gazeflow\n";
   s += "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n";
   s += "#SBATCH --output=" + dir + "/task-%a.log\n";
@@ -34,28 +65,28 @@ std::string slurm_script(const SlurmJobSpec& spec, int tasks) {
   if (!spec.partition.empty()) s += "#SBATCH --partition=" + spec.partition + "\n";
   if (!spec.time_limit.empty()) s += "#SBATCH --time=" + spec.time_limit + "\n";
   s += "set -eu\n";
-  s += "exec " + shell_quote(spec.gazeflow) + " batch --manifest " +
-       shell_quote(dir + "/manifest.txt") + " --share \"$SLURM_ARRAY_TASK_ID/" +
-       std::to_string(tasks) + "\" -o " + shell_quote(spec.root) + " --batch-json " +
-       shell_quote(dir) + "\"/batch-$SLURM_ARRAY_TASK_ID.json\" -j \"${SLURM_CPUS_PER_TASK:-" +
+  s += "exec " + quote::shell(spec.gazeflow) + " batch --manifest " +
+       quote::shell(dir + "/manifest.txt") + " --share \"$SLURM_ARRAY_TASK_ID/" +
+       std::to_string(tasks) + "\" -o " + quote::shell(spec.root) + " --batch-json " +
+       quote::shell(dir) + "\"/batch-$SLURM_ARRAY_TASK_ID.json\" -j \"${SLURM_CPUS_PER_TASK:-" +
        std::to_string(spec.cpus_per_task) + "}\"";
-  for (const std::string& a : spec.batch_args) s += " " + shell_quote(a);
-  return s + "\n";
+  for (const std::string& a : spec.batch_args) s += " " + quote::shell(a);
+  *script = s + "\n";
+  return Status::Ok();
 }
 
 Status write_slurm_job(const SlurmJobSpec& spec, std::string* script, int* tasks) {
   namespace fs = std::filesystem;
+  // Everything is checked and composed before the first file is written.
+  const int n_tasks = parts_for(spec.sessions.size(), spec.sessions_per_task);
+  std::string manifest, text;
+  if (Status s = slurm_script(spec, n_tasks, &text); !s.ok()) return s;
+  if (Status s = resolved_list(spec.sessions, &manifest); !s.ok()) return s;
   const std::string dir = spec.root + "/slurm";
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return Status::Error(dir + ": cannot create: " + ec.message());
-  *tasks = parts_for(spec.sessions.size(), spec.sessions_per_task);
-  std::string manifest = "# gazeflow slurm: the job's sessions, in order\n";
-  for (const std::string& s : spec.sessions) {
-    if (s.find('\n') != std::string::npos)
-      return Status::Error(s + ": a session path with a newline cannot go into a manifest");
-    manifest += s + "\n";
-  }
+  *tasks = n_tasks;
   if (Status s = write_file_atomic(dir + "/manifest.txt", manifest); !s.ok()) return s;
   json::JsonWriter w;
   w.begin_object();
@@ -69,14 +100,14 @@ Status write_slurm_job(const SlurmJobSpec& spec, std::string* script, int* tasks
   w.end_object();
   if (Status s = write_file_atomic(dir + "/job.json", w.str()); !s.ok()) return s;
   *script = dir + "/job.sbatch";
-  if (Status s = write_file_atomic(*script, slurm_script(spec, *tasks)); !s.ok()) return s;
+  if (Status s = write_file_atomic(*script, text); !s.ok()) return s;
   fs::permissions(*script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add, ec);
   return Status::Ok();
 }
 
 Status submit_slurm_job(const std::string& script, std::string* job_id) {
-  const std::string cmd = "sbatch --parsable " + shell_quote(script) + " 2>&1";
+  const std::string cmd = "sbatch --parsable " + quote::shell(script) + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return Status::Error("sbatch: cannot start it");
   std::string out;

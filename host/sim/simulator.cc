@@ -1,6 +1,8 @@
 // Scene assembly, per-frame rendering and session output of the simulator.
 #include "host/sim/simulator.h"
 
+#include "host/sim/session_dir.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -387,6 +389,7 @@ Status render_session(const SimOptions& options, const std::string& dir,
   std::unique_ptr<Simulator> sim;
   if (Status s = Simulator::Create(options, &sim); !s) return s;
   namespace fs = std::filesystem;
+  if (Status s = prepare_sim_session_dir(dir); !s) return s;
   std::error_code ec;
   for (const char* sub : {"left", "right"}) {
     fs::create_directories(fs::path(dir) / sub, ec);

@@ -112,7 +112,8 @@ class Simulator {
 };
 
 // Renders a whole session into `dir` (FORMATS.md): rig.yml and zones.yml (atomic),
-// left/ and right/ PNG frames and truth.csv, written as the frames are rendered.
+// left/ and right/ PNG frames and truth.csv, written as the frames are rendered. `dir` must
+// be new, empty or an earlier rendering (prepare_sim_session_dir).
 // progress(frame, count) is called after each frame when set.
 Status render_session(const SimOptions& options, const std::string& dir,
                       const std::function<void(int, int)>& progress = {});

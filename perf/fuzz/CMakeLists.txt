@@ -30,7 +30,7 @@ add_compile_options(-O1 -g -fno-omit-frame-pointer ${GAZEFLOW_FUZZ_SANITIZERS}
                     -D_GLIBCXX_ASSERTIONS -Wall -Wextra -Wno-unused-parameter)
 add_link_options(${GAZEFLOW_FUZZ_SANITIZERS})
 
-# The parsers (all of host/io: a static library, so only what a fuzzer calls is linked) and the
+# The parsers (all of host/io, and host/run's session lists: a static library, so only what a fuzzer calls is linked) and the
 # little of engine/ they need, coverage-instrumented for libFuzzer.
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)  # host/io/json.cc
@@ -40,6 +40,10 @@ add_library(gazeflow_fuzz_parsers STATIC ${io_sources}
   ${GAZEFLOW_ROOT}/engine/analytics/task_timeline.cc
   ${GAZEFLOW_ROOT}/engine/analytics/event.cc
   ${GAZEFLOW_ROOT}/engine/geometry/stereo_rig.cc
+  # The session lists and job script of batch/slurm (the manifest and slurm_script targets).
+  ${GAZEFLOW_ROOT}/host/run/manifest.cc
+  ${GAZEFLOW_ROOT}/host/run/slurm_job.cc
+  ${GAZEFLOW_ROOT}/host/run/batch_share.cc
   targets.cc)
 target_compile_options(gazeflow_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(gazeflow_fuzz_parsers PUBLIC ${GAZEFLOW_ROOT})

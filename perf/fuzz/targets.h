@@ -21,6 +21,14 @@
 //   session_dir  SessionReader::open on a directory built from the bytes (see session_dir()
 //                in targets_impl.h for the encoding) and compared with a model of the
 //                documented numbering rules; then every frame is read with next()
+//   manifest     parse_user_manifest (a glob model) and parse_resolved_list on the bytes:
+//                errors are one line naming the file; an accepted resolved list, and the bytes
+//                as NUL-separated names, read back unchanged after resolved_list
+//   slurm_script check_slurm_spec and slurm_script on a spec decoded from the bytes
+//                (slurm_spec_input.h): refused with one line, or a script of only comments,
+//                the expected #SBATCH lines (one sbatch argument each), `set -eu` and an exec
+//                line whose shell words are exactly the spec's; write_slurm_job's manifest
+//                reads back the given sessions (targets_lists_impl.h)
 //
 // Every error must start with the file name it was given (the "errors name the file" rule);
 // an exception escaping a parser is a failure too. The bodies live in targets_impl.h so that
@@ -50,6 +58,8 @@ Outcome json(const uint8_t* data, size_t size);
 Outcome csv(const uint8_t* data, size_t size);
 Outcome grey_image(const uint8_t* data, size_t size);
 Outcome session_dir(const uint8_t* data, size_t size);
+Outcome manifest(const uint8_t* data, size_t size);
+Outcome slurm_script(const uint8_t* data, size_t size);
 
 // Every target by name; the name is also that of its fuzzer (<name>_fuzz), corpus
 // (corpus/<name>/), dictionary (<name>.dict) and regressions (regressions/<name>/).
@@ -61,7 +71,7 @@ inline constexpr Target kTargets[] = {
     {"rig_yaml", rig_yaml},   {"zones_yaml", zones_yaml}, {"truth_csv", truth_csv},
     {"poses_csv", poses_csv}, {"tasks_csv", tasks_csv},   {"json", json},
     {"csv", csv},             {"grey_image", grey_image}, {"session_dir", session_dir},
-    {"events_csv", events_csv},
+    {"events_csv", events_csv}, {"manifest", manifest},     {"slurm_script", slurm_script},
 };
 
 // Silences OpenCV's own logging (a fuzzer feeds it garbage on purpose).

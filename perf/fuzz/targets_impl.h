@@ -649,3 +649,6 @@ Outcome session_dir(const uint8_t* data, size_t size) {
 }
 
 }  // namespace gazeflow::fuzz
+
+// The session-list and job-script targets (manifest, slurm_script).
+#include "perf/fuzz/targets_lists_impl.h"

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "host/eval/evaluator.h"
+#include "host/eval/run_output_check.h"
 #include "host/io/json.h"
 #include "tests/host/eval/eval_fixtures.h"
 
@@ -141,11 +142,60 @@ TEST(EvalFiles, SummaryWithoutInitFrameIsAnError) {
   summary("\"frames\": 30, \"init_frame\": \"three\"");
   s = evaluate(f.session.string(), f.out.string(), &report);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("must be an integer"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("summary.json: 'init_frame' is a string, not a frame number or -1"),
+            std::string::npos)
+      << s.message();
   write_text(f.out / "summary.json", "{\"init_frame\": 3");
   s = evaluate(f.session.string(), f.out.string(), &report);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("summary.json: JSON error"), std::string::npos) << s.message();
+}
+
+// A hand-edited summary.json: every number tools read back must be in its range, and the
+// error names the file, the key and the value (never a cast of 1e300 to int).
+TEST(EvalFiles, SummaryNumbersOutOfRangeAreRefused) {
+  const auto files = write_session("outofrange", 30, 0);
+  const SessionFiles& f = *files;
+  const std::string path = (f.out / "summary.json").string();
+  auto refused = [&](const std::string& members, const std::string& expected) {
+    write_text(f.out / "summary.json", testing::run_summary_text(f.session, members));
+    EvalReport report;
+    const Status s = evaluate(f.session.string(), f.out.string(), &report);
+    ASSERT_FALSE(s.ok()) << members;
+    EXPECT_EQ(s.message(), path + ": " + expected);
+  };
+  refused("\"frames\": 1e300, \"init_frame\": 0", "'frames' is 1e+300, not a frame count");
+  refused("\"frames\": 2147483648, \"init_frame\": 0",
+          "'frames' is 2147483648, not a frame count");
+  refused("\"frames\": 30.5, \"init_frame\": 0", "'frames' is 30.5, not a frame count");
+  refused("\"frames\": 30, \"init_frame\": -1e300", "'init_frame' is -1e+300, not a frame number or -1");
+  refused("\"frames\": 30, \"init_frame\": -2", "'init_frame' is -2, not a frame number or -1");
+  refused("\"frames\": 30, \"init_frame\": 0, \"frames_with_pose\": -3",
+          "'frames_with_pose' is -3, not a count");
+  refused("\"frames\": 30, \"init_frame\": 0, \"losses\": 1e10", "'losses' is 1e+10, not a count");
+  refused("\"frames\": 30, \"init_frame\": 0, \"wall_s\": -1", "'wall_s' is -1, not a time in seconds");
+  refused("\"frames\": 30, \"init_frame\": 0, \"fps\": \"fast\"", "'fps' is a string, not a rate");
+  refused("\"init_frame\": 0", "missing key 'frames'");
+  // At their limits, in range: scored (here refused only for the rows, not the numbers).
+  write_text(f.out / "summary.json",
+             testing::run_summary_text(f.session, "\"frames\": 30, \"init_frame\": 0, \"fps\": null, "
+                                                  "\"wall_s\": 0, \"frames_with_pose\": 2147483647"));
+  EvalReport report;
+  const Status ok = evaluate(f.session.string(), f.out.string(), &report);
+  EXPECT_TRUE(ok.ok()) << ok.message();
+  // The report's reader (load_session_inputs) checks the same numbers, present or not.
+  json::Value doc;
+  ASSERT_TRUE(json::parse(R"({"init_frame": 1e300})", &doc).ok());
+  EXPECT_EQ(check_summary_numbers(doc, "OUT/summary.json").message(),
+            "OUT/summary.json: 'init_frame' is 1e+300, not a frame number or -1");
+  ASSERT_TRUE(json::parse(R"({"statistics": {"event_counts": {"blink": 3, "yawn": 1e300}}})", &doc).ok());
+  EXPECT_EQ(check_summary_numbers(doc, "OUT/summary.json").message(),
+            "OUT/summary.json: statistics: event_counts: 'yawn' is 1e+300, not a count");
+  ASSERT_TRUE(json::parse(R"({"statistics": {"blinks": -4}})", &doc).ok());
+  EXPECT_EQ(check_summary_numbers(doc, "OUT/summary.json").message(),
+            "OUT/summary.json: statistics: 'blinks' is -4, not a count");
+  ASSERT_TRUE(json::parse(R"({"init_frame": null, "interrupted": "SIGINT"})", &doc).ok());
+  EXPECT_TRUE(check_summary_numbers(doc, "OUT/summary.json").ok());
 }
 
 TEST(EvalFiles, NullInitFrameScoresAsNoModel) {

@@ -1,9 +1,12 @@
-// host/io/json: the writer's escaping, null for non-finite numbers, and the reader.
+// host/io/json: the writer's escaping, null for non-finite numbers, the reader, and the
+// range-checked getters of our own files' numbers.
 #include "host/io/json.h"
 
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <cmath>
+#include <utility>
 #include <limits>
 
 namespace gazeflow::json {
@@ -112,6 +115,59 @@ TEST(JsonReader, MissingFileNamesThePath) {
   const Status s = parse_file("/nonexistent/summary.json", &v);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.message(), "/nonexistent/summary.json: cannot open");
+}
+
+// A hand-edited number must be refused, naming the file, the key and the value, never cast
+// to int out of range (1e300 once showed as -2147483648).
+TEST(JsonNumbers, CountsAreFiniteWholeNumbersInRange) {
+  Value v;
+  ASSERT_TRUE(parse(R"({"frames": 1e300, "ok": 16, "zero": 0, "max": 2147483647,
+                        "over": 2147483648, "neg": -1, "frac": 2.5, "text": "16", "null": null,
+                        "init": -1, "minus2": -2, "code": 256})", &v).ok());
+  int n = 7;
+  EXPECT_TRUE(get_int(v, "absent", kFrameCount, "f.json", &n).ok());
+  EXPECT_EQ(n, 7);  // absent: untouched
+  for (const auto& [key, want] : {std::pair<const char*, int>{"ok", 16}, {"zero", 0}, {"max", INT_MAX}}) {
+    ASSERT_TRUE(get_int(v, key, kFrameCount, "f.json", &n).ok()) << key;
+    EXPECT_EQ(n, want) << key;
+  }
+  ASSERT_TRUE(get_int(v, "init", kFrameOrNone, "f.json", &n).ok());
+  EXPECT_EQ(n, -1);
+  auto refused = [&](const char* key, IntRange range, const std::string& message) {
+    int out = 5;
+    const Status s = get_int(v, key, range, "ROOT/batch.json: session 's1'", &out);
+    EXPECT_FALSE(s.ok()) << key;
+    EXPECT_EQ(s.message(), "ROOT/batch.json: session 's1': " + message);
+    EXPECT_EQ(out, 5) << key;  // an error leaves *out alone
+  };
+  refused("frames", kFrameCount, "'frames' is 1e+300, not a frame count");
+  refused("over", kFrameCount, "'over' is 2147483648, not a frame count");
+  refused("neg", kFrameCount, "'neg' is -1, not a frame count");
+  refused("frac", kCount, "'frac' is 2.5, not a count");
+  refused("text", kCount, "'text' is a string, not a count");
+  refused("null", kFrameCount, "'null' is null, not a frame count");
+  refused("minus2", kFrameOrNone, "'minus2' is -2, not a frame number or -1");
+  refused("code", kExitCode, "'code' is 256, not an exit code");
+}
+
+TEST(JsonNumbers, TimesAreFiniteAndNotNegative) {
+  Value v;
+  ASSERT_TRUE(parse(R"({"wall_s": 2.1, "fps": null, "neg": -0.5, "huge": 1.7976931348623157e308,
+                        "text": "fast"})", &v).ok());
+  double t = 3;
+  EXPECT_TRUE(get_real(v, "absent", kSeconds, "s.json", &t).ok());
+  EXPECT_EQ(t, 3);
+  ASSERT_TRUE(get_real(v, "wall_s", kSeconds, "s.json", &t).ok());
+  EXPECT_EQ(t, 2.1);
+  ASSERT_TRUE(get_real(v, "fps", kRate, "s.json", &t).ok());  // JsonWriter's NaN
+  EXPECT_TRUE(std::isnan(t));
+  ASSERT_TRUE(get_real(v, "huge", kSeconds, "s.json", &t).ok());  // finite
+  Status s = get_real(v, "neg", kSeconds, "s.json", &t);
+  EXPECT_EQ(s.message(), "s.json: 'neg' is -0.5, not a time in seconds");
+  s = get_real(v, "text", kRate, "s.json", &t);
+  EXPECT_EQ(s.message(), "s.json: 'text' is a string, not a rate");
+  EXPECT_EQ(shown_number(1e300), "1e+300");
+  EXPECT_EQ(shown_number(-2147483648.0), "-2147483648");
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // `gazeflow live` end to end, against a real Mosquitto broker on a loopback port: every row and
 // event of each rig arrives in order and the live outputs equal an offline run's; a wrong
-// password stops it before anything runs; a broker restart loses no event; a stalled rig is
+// password, or a login the lab ACL lets publish nothing, stops it before anything runs; a broker restart loses no event; a stalled rig is
 // reported and resumes while the other carries on; a camera that never opens fails its rig
 // alone; two video files are paired by timestamp.
 #include <gtest/gtest.h>
@@ -41,6 +41,7 @@ TEST_F(LiveCommand, EveryRowAndEventOfEachRigArrivesInOrderAndEqualsTheOfflineRu
     EXPECT_EQ(lj["dropped"], 0);
     EXPECT_EQ(lj["processed"], lj["captured"]);
     EXPECT_EQ(lj["stalls"], 0);
+    EXPECT_EQ(lj["mqtt_denied"], 0);
   }
   // The live outputs are the offline run's, row for row and event for event.
   for (const auto& [rig, session] : {std::pair<std::string, std::string>{"a", sim_session_}, {"b", session_}}) {
@@ -88,9 +89,25 @@ TEST_F(LiveCommand, AWrongPasswordIsRefusedBeforeAnythingRuns) {
   const Result r = gazeflow("live '" + session_ + "?name=a' -o " + out.string() + " --duration 5" +
                             mqtt_args(*broker));
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("not authorised"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Not authorized"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(broker->dir() + "/mqtt-a"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "a" / "poses.csv"));
+}
+
+// Under the lab ACL a rig publishes only under its login's name: a rig named cab1 that logs in
+// as a could publish nothing. Its first status is denied, and that stops the command as a
+// wrong password does, rather than a run that exits 0 with nothing published and 0 dropped.
+TEST_F(LiveCommand, ARigNamedUnlikeItsLoginIsASetupError) {
+  std::unique_ptr<MosquittoBroker> broker(lab_broker());
+  const fs::path out = root_ / "live_denied";
+  const Result r = gazeflow("live '" + session_ + "?name=cab1' -o " + out.string() + " --duration 5" +
+                            " --mqtt mqtt://127.0.0.1:" + std::to_string(broker->port()) +
+                            " --mqtt-credentials " + broker->dir() + "/mqtt-a");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("rig cab1: broker denied publishing to 'gazeflow/cab1/status': Not authorized"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(broker->dir() + "/mqtt-a"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "cab1" / "poses.csv"));
 }
 
 TEST_F(LiveCommand, ABrokerRestartLosesNoEventAndTheCsvStaysComplete) {
@@ -153,7 +170,8 @@ TEST_F(LiveCommand, AStalledRigIsReportedAndResumesWhileTheOtherCarriesOn) {
   std::vector<std::string> states_a;
   for (const auto& s : payloads(got, "gazeflow/a/status"))
     if (states_a.empty() || states_a.back() != s["state"]) states_a.push_back(s["state"]);
-  const std::vector<std::string> expected{"running", "stalled", "running", "ended"};
+  // "starting": the status each rig publishes at setup, before its capture opens.
+  const std::vector<std::string> expected{"starting", "running", "stalled", "running", "ended"};
   EXPECT_EQ(states_a, expected);
   for (const auto& s : payloads(got, "gazeflow/b/status")) EXPECT_NE(s["state"], "stalled");
   // a resumed: tracked frames after the stall, with poses again (re-acquired).

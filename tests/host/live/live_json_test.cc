@@ -60,11 +60,13 @@ TEST(LiveJson, EventAndStatusMessages) {
   s.state = "stalled";
   s.dropped = 5;
   s.latency.p99_ms = 80;
+  s.mqtt_denied = 3;
   s.error = "";
   const auto st = nlohmann::json::parse(status_json(s));
   EXPECT_EQ(st["state"], "stalled");
   EXPECT_EQ(st["dropped"], 5);
   EXPECT_EQ(st["latency"]["p99_ms"], 80);
+  EXPECT_EQ(st["mqtt_denied"], 3);
   EXPECT_FALSE(st.contains("error"));
 }
 

@@ -1,6 +1,6 @@
 // MqttPublisher against a real Mosquitto broker on a loopback port: order and retained status,
-// a refused password named in the error, no QoS 1 message lost across a broker restart, and
-// a bounded queue while no broker is there.
+// a refused password named in the error, no QoS 1 message lost across a broker restart, the
+// lab ACL's denials counted and named, and a bounded queue while no broker is there.
 #include "host/live/mqtt_publisher.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -118,6 +119,7 @@ TEST(MqttPublisher, DeliversInOrderAndRetainsTheStatus) {
   EXPECT_EQ(st.published, kN + 1);
   EXPECT_EQ(st.delivered, kN + 1);
   EXPECT_EQ(st.dropped_overflow + st.dropped_offline, 0);
+  EXPECT_EQ(st.denied, 0);
   EXPECT_TRUE(st.connected);
   EXPECT_EQ(pub->last_error(), "");
 
@@ -139,7 +141,8 @@ TEST(MqttPublisher, WrongPasswordIsRefusedAndSaysSo) {
   ASSERT_TRUE(MqttPublisher::Create(options_for(broker, "wrong"), &pub).ok());
   for (int i = 0; i < 5; ++i) ASSERT_TRUE(pub->publish("gazeflow/rig1/event", std::to_string(i), 1, false).ok());
   EXPECT_FALSE(pub->flush(3));
-  EXPECT_NE(pub->last_error().find("not authorised"), std::string::npos) << pub->last_error();
+  EXPECT_NE(pub->last_error().find("broker refused the connection: Not authorized"), std::string::npos)
+      << pub->last_error();
   const MqttStats st = pub->stats();
   EXPECT_FALSE(st.connected);
   EXPECT_EQ(st.connects, 0);
@@ -191,8 +194,24 @@ TEST(MqttPublisher, NoQueuedMessageIsLostAcrossABrokerRestart) {
   EXPECT_EQ(next, 100) << "events lost across the restart from " << next;
 }
 
+// Lines a publisher logs (its first denial of each topic), collected for a test.
+struct LogLines {
+  std::mutex mutex;
+  std::vector<std::string> lines;
+  std::function<void(const std::string&)> sink() {
+    return [this](const std::string& l) {
+      std::lock_guard<std::mutex> lock(mutex);
+      lines.push_back(l);
+    };
+  }
+  std::vector<std::string> get() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return lines;
+  }
+};
+
 // The documented lab ACL (docs/examples/mosquitto.acl): a rig publishes only under its own
-// topic, and the instructor reads every rig.
+// topic, and the instructor reads every rig. What the broker denies is counted, not delivered.
 TEST(MqttPublisher, LabAclKeepsEachRigUnderItsOwnTopic) {
   MosquittoBroker broker({{"rig1", "p1"}, {"rig2", "p2"}, {"instructor", "pi"}},
                          std::string(GAZEFLOW_SOURCE_DIR) + "/docs/examples/mosquitto.acl");
@@ -205,11 +224,15 @@ TEST(MqttPublisher, LabAclKeepsEachRigUnderItsOwnTopic) {
   ASSERT_TRUE(rig1->publish("gazeflow/rig2/event", "forged", 1, false).ok());  // not its topic
   ASSERT_TRUE(rig1->publish("gazeflow/rig1/event", "1", 1, false).ok());
   ASSERT_TRUE(rig2->publish("gazeflow/rig2/event", "2", 1, false).ok());
+  // flush: every message has the broker's answer, so a forged one was denied, not in transit.
   EXPECT_TRUE(rig1->flush(15)) << rig1->last_error();
   EXPECT_TRUE(rig2->flush(15)) << rig2->last_error();
-  const auto got = instructor.wait_for([](const std::vector<Received>& v) { return v.size() >= 2; });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a forged message would be here by now
-  const auto all = instructor.wait_for([](const std::vector<Received>&) { return true; }, 0);
+  EXPECT_EQ(rig1->stats().denied, 1);
+  EXPECT_EQ(rig1->stats().delivered, 1);
+  EXPECT_EQ(rig2->stats().denied, 0);
+  EXPECT_EQ(rig1->last_denial(), "broker denied publishing to 'gazeflow/rig2/event': Not authorized");
+  EXPECT_EQ(rig2->last_denial(), "");
+  const auto all = instructor.wait_for([](const std::vector<Received>& v) { return v.size() >= 2; });
   ASSERT_EQ(all.size(), 2u);
   for (const auto& m : all) EXPECT_NE(m.payload, "forged") << m.topic;
   // The instructor may not publish at all.
@@ -217,8 +240,63 @@ TEST(MqttPublisher, LabAclKeepsEachRigUnderItsOwnTopic) {
   ASSERT_TRUE(MqttPublisher::Create(options_for(broker, "pi", "instructor"), &page).ok());
   ASSERT_TRUE(page->publish("gazeflow/rig1/event", "from-page", 1, false).ok());
   EXPECT_TRUE(page->flush(15));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(page->stats().denied, 1);
+  EXPECT_EQ(page->stats().delivered, 0);
+  // A denied message is answered, never forwarded: the instructor still has the two.
   EXPECT_EQ(instructor.wait_for([](const std::vector<Received>&) { return true; }, 0).size(), 2u);
+}
+
+// A rig whose name is not its login (cab1 logged in as rig1) may publish nothing under the lab
+// ACL: the broker denies each message. Its first status says so at once, every denied message
+// is counted, and each topic is logged once with the broker's reason: never a silent success.
+TEST(MqttPublisher, ARigNamedUnlikeItsLoginIsDeniedEveryMessageAndCountsThem) {
+  MosquittoBroker broker({{"rig1", "p1"}, {"instructor", "pi"}},
+                         std::string(GAZEFLOW_SOURCE_DIR) + "/docs/examples/mosquitto.acl");
+  ASSERT_TRUE(broker.start().ok());
+  Subscriber instructor(broker.port(), "", "instructor", "pi");
+  ASSERT_TRUE(instructor.wait_subscribed());
+  LogLines log;
+  MqttOptions o = options_for(broker, "p1", "rig1");
+  o.log = log.sink();
+  std::unique_ptr<MqttPublisher> cab1;
+  ASSERT_TRUE(MqttPublisher::Create(o, &cab1).ok());
+  ASSERT_EQ(cab1->wait_connected(10), MqttConnectOutcome::kConnected) << cab1->last_error();
+  EXPECT_EQ(cab1->publish_confirmed("gazeflow/cab1/status", "{\"state\":\"starting\"}", true, 10),
+            MqttPublishOutcome::kDenied);
+  EXPECT_EQ(cab1->last_denial(), "broker denied publishing to 'gazeflow/cab1/status': Not authorized");
+  constexpr int kEvents = 20;
+  for (int i = 0; i < kEvents; ++i)
+    ASSERT_TRUE(cab1->publish("gazeflow/cab1/event", std::to_string(i), 1, false).ok());
+  ASSERT_TRUE(cab1->flush(15)) << cab1->last_error();
+  const MqttStats st = cab1->stats();
+  EXPECT_EQ(st.denied, kEvents + 1);
+  EXPECT_EQ(st.delivered, 0);
+  EXPECT_EQ(st.queued, 0);
+  EXPECT_TRUE(st.connected);  // a denial is an answer, not a lost connection
+  EXPECT_EQ(cab1->last_error(), "");
+  const std::vector<std::string> expected{
+      "broker denied publishing to 'gazeflow/cab1/status': Not authorized",
+      "broker denied publishing to 'gazeflow/cab1/event': Not authorized"};
+  EXPECT_EQ(log.get(), expected);
+
+  // The same login under its own name is accepted, and the instructor gets only that.
+  EXPECT_EQ(cab1->publish_confirmed("gazeflow/rig1/status", "{\"state\":\"running\"}", true, 10),
+            MqttPublishOutcome::kAccepted);
+  const auto got = instructor.wait_for([](const std::vector<Received>& v) { return !v.empty(); });
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].topic, "gazeflow/rig1/status");
+  EXPECT_EQ(cab1->stats().denied, kEvents + 1);
+}
+
+// Not connected: publish_confirmed queues the message as publish() does and answers at once.
+TEST(MqttPublisher, ConfirmedPublishWithoutABrokerHasNoAnswer) {
+  MqttOptions o;
+  ASSERT_TRUE(parse_mqtt_url("mqtt://127.0.0.1:" + std::to_string(testing::free_loopback_port()), &o).ok());
+  std::unique_ptr<MqttPublisher> pub;
+  ASSERT_TRUE(MqttPublisher::Create(o, &pub).ok());
+  EXPECT_EQ(pub->publish_confirmed("gazeflow/rig1/status", "{}", true, 30), MqttPublishOutcome::kNoAnswer);
+  EXPECT_EQ(pub->stats().queued, 1);
+  EXPECT_EQ(pub->stats().denied, 0);
 }
 
 TEST(MqttPublisher, QueueIsBoundedWhileNoBrokerIsThere) {

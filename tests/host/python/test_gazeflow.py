@@ -3,6 +3,7 @@ frames equals run(), evaluate() equals `gazeflow eval`, errors are gazeflow.Erro
 is released while tracking. Run by ctest (python.gazeflow) with PYTHONPATH=build/python."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import threading
@@ -147,3 +148,45 @@ def test_two_trackers_in_two_threads_give_the_same_poses(session):
     expected = [alone.process(l, r)["yaw_deg"] for l, r in images]
     np.testing.assert_array_equal(np.array(results["a"]), np.array(expected))
     np.testing.assert_array_equal(np.array(results["b"]), np.array(expected))
+
+
+LAST_FRAME = 999_999_999  # the largest frame number Tracker.process takes (docs/python.md)
+
+
+def test_frame_numbers_at_their_limits_never_wrap(session):
+    # frame= was a C++ int: 2**31 - 1 was taken, the next frame wrapped to -2**31, and an
+    # earlier frame was accepted after it. Frames are 64-bit and checked against the limit.
+    tracker = gazeflow.Tracker(session / "rig.yml", backend="cpu", gaze=False)
+    img = np.asarray(Image.open(session / "left" / "000000.png"))
+    for bad in (-1, -2**63, 2**31 - 1, 2**31, 2**63, 2**64 + 5, LAST_FRAME + 1):
+        with pytest.raises(ValueError, match=f"frame {bad} is out of range .*0 to {LAST_FRAME}"):
+            tracker.process(img, img, frame=bad)
+    with pytest.raises(TypeError):
+        tracker.process(img, img, frame=2.0)
+    assert tracker.process(img, img, frame=np.int64(7))["frame"] == 7
+    row = tracker.process(img, img, frame=LAST_FRAME)
+    assert row["frame"] == LAST_FRAME
+    assert row["time_s"] == pytest.approx(LAST_FRAME / 30)
+    with pytest.raises(ValueError, match=f"increasing order \\(got 8 after {LAST_FRAME}\\)"):
+        tracker.process(img, img, frame=8)
+    with pytest.raises(ValueError, match=f"frame {LAST_FRAME + 1} is out of range"):
+        tracker.process(img, img)  # the next frame by default is past the limit
+    with pytest.raises(ValueError, match="time_s must be a finite"):
+        gazeflow.Tracker(session / "rig.yml", backend="cpu").process(img, img, time_s=float("inf"))
+
+
+def test_a_path_with_a_newline_is_a_path(session, tmp_path):
+    # cv::FileStorage took a name holding a newline for YAML text: such a rig.yml was "not a
+    # valid OpenCV YAML file". It is read as a file now, and a missing one says so.
+    odd = tmp_path / "drive\nday 2"
+    shutil.copytree(session, odd)
+    tracker = gazeflow.Tracker(odd, backend="cpu")
+    img = np.asarray(Image.open(odd / "left" / "000000.png"))
+    assert tracker.process(img, img)["frame"] == 0
+    assert gazeflow.Tracker(odd / "rig.yml", backend="cpu").backend == "cpu"
+    out = tmp_path / "out\n1"
+    subprocess.run([BINARY, "run", str(odd), "-o", str(out), "--backend", "cpu", "--max-frames", "3"],
+                   check=True, capture_output=True)
+    assert len(pd.read_csv(out / "poses.csv")) == 3
+    with pytest.raises(gazeflow.Error, match="rig.yml: no such file"):
+        gazeflow.Tracker(tmp_path / "nowhere\nat all" / "rig.yml", backend="cpu")

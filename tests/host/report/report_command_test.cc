@@ -148,8 +148,8 @@ TEST_F(ReportCommand, BatchOverviewLinksEachSessionsReport) {
   EXPECT_NE(r.out.find("(2 session reports)"), std::string::npos) << r.out;
   for (const char* name : {"drive", "second"}) EXPECT_TRUE(fs::exists(root / name / "report.html")) << name;
   const std::string html = slurp(root / "report.html");
-  EXPECT_NE(html.find("<a href=\"drive/report.html\">drive</a>"), std::string::npos);
-  EXPECT_NE(html.find("<a href=\"second/report.html\">second</a>"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"./drive/report.html\">drive</a>"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"./second/report.html\">second</a>"), std::string::npos);
   EXPECT_NE(html.find("class=\"status-failed\">failed</td>"), std::string::npos);
   const fs::path shot = fs::path(GAZEFLOW_BINARY).parent_path() / "report_batch.png";
   const json j = chromium(root / "report.html", shot, root_ / "chromium_batch.json");
@@ -170,6 +170,26 @@ TEST_F(ReportCommand, BatchOverviewLinksEachSessionsReport) {
   const Result missing = gazeflow("report --batch " + (root_ / "nobatch").string());
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.err.find("nobatch/batch.json: cannot open"), std::string::npos) << missing.err;
+}
+
+// A session folder named like a URL scheme, or with the URL's own delimiters in its name, is
+// linked as a relative path: percent-encoded, "./" in front (quote::relative_url).
+TEST_F(ReportCommand, BatchLinksOfOddNamesAreRelativePathsNotSchemes) {
+  const std::string scheme = partial_session("odd_names/javascript:alert(1)", 2);
+  const std::string delims = partial_session("odd_names/a b#c?d&e", 2);
+  const fs::path root = root_ / "odd_batch";
+  const Result b = gazeflow("batch '" + scheme + "' '" + delims + "' -o " + root.string() +
+                            " --backend cpu --max-frames 2");
+  ASSERT_EQ(b.code, 0) << b.err;
+  const Result r = gazeflow("report --batch " + root.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = slurp(root / "report.html");
+  EXPECT_NE(html.find("<a href=\"./javascript%3Aalert%281%29/report.html\">javascript:alert(1)</a>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<a href=\"./a%20b%23c%3Fd%26e/report.html\">a b#c?d&amp;e</a>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("href=\"javascript:"), std::string::npos);
+  EXPECT_TRUE(fs::exists(root / "javascript:alert(1)" / "report.html"));
 }
 
 }  // namespace

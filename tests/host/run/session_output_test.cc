@@ -155,5 +155,42 @@ TEST(ProgressLine, WritesInPlaceOnlyWhenEnabled) {
   std::free(buf);
 }
 
+// An existing folder's files of an output's names are overwritten only when an earlier
+// gazeflow run wrote them.
+TEST(SessionOutputDir, FilesNoRunWroteAreNeverOverwritten) {
+  const std::string dir = temp_dir("foreign");
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir + "/events.csv") << "my,own,table\n"; }
+  {
+    SessionOutput out;
+    const Status s = out.open(dir, AnalyticsSetup{}, 30);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.message().find("events.csv"), std::string::npos) << s.message();
+  }
+  std::ifstream in(dir + "/events.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "my,own,table");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/poses.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/.gazeflow-run"));
+}
+
+TEST(SessionOutputDir, AnEarlierRunIsReplacedAndOtherFilesStay) {
+  const std::string dir = temp_dir("earlier");
+  {
+    SessionOutput out;
+    ASSERT_TRUE(out.open(dir).ok());
+    ASSERT_TRUE(out.write(result(0, true, true)).ok());
+    RunSummary sum;
+    ASSERT_TRUE(out.commit(sum).ok());
+  }
+  { std::ofstream(dir + "/notes.txt") << "mine\n"; }
+  EXPECT_TRUE(check_output_dir_writable(dir).ok());
+  SessionOutput again;
+  ASSERT_TRUE(again.open(dir).ok());
+  EXPECT_TRUE(std::filesystem::exists(dir + "/notes.txt"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/summary.json"));
+}
+
 }  // namespace
 }  // namespace gazeflow

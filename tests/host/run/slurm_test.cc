@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 
 #include "host/io/csv.h"
+#include "host/io/quote.h"
+#include "host/run/batch_share.h"
+#include "host/run/manifest.h"
+#include "host/run/slurm_job.h"
+#include "perf/fuzz/slurm_spec_input.h"
 #include "tests/host/run/cli_fixture.h"
 #include "tests/host/run/slurm_cluster.h"
 
@@ -119,6 +124,111 @@ TEST_F(GazeflowSlurm, WritesTheScriptWithoutSlurmAndChecksItsInput) {
   EXPECT_EQ(gazeflow("batch --manifest " + manifest.string() + " --share 3/3 -o x").code, 2);
   EXPECT_EQ(gazeflow("slurm --manifest " + manifest.string() + " -o x --backend gpu2").code, 2);
   EXPECT_EQ(gazeflow("slurm --collect " + (root_ / "nothing").string()).code, 1);
+}
+
+// A value that would leave its #SBATCH line (a newline in -o, --partition or --time) is a usage
+// error: exit 2, one line naming the option, and nothing written.
+TEST_F(GazeflowSlurm, RefusesValuesThatCannotGoIntoAnSbatchLine) {
+  const fs::path manifest = root_ / "refuse_in" / "sessions.txt";
+  fs::create_directories(manifest.parent_path());
+  std::ofstream(manifest) << "s1\n";
+  const fs::path out = root_ / "refuse_out";
+  const std::string base = "slurm --manifest " + manifest.string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {" -o " + quote::shell(out.string() + "\ntouch /tmp/x"), "-o \""},
+      {" -o " + out.string() + " --partition " + quote::shell("gpu\nrm -rf ~"), "--partition \"gpu\\nrm"},
+      {" -o " + out.string() + " --time " + quote::shell("1:00:00\r"), "--time \"1:00:00\\r\""},
+      {" -o " + out.string() + " --time " + quote::shell("1:00 #x"), "--time \"1:00 #x\": holds a space"},
+      {" -o " + quote::shell(out.string() + "/%j"), "a '%'"},
+      {" -o " + quote::shell(out.string() + " b"), "a space"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = gazeflow(base + args);
+    EXPECT_EQ(r.code, 2) << args << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("gazeflow slurm: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("#SBATCH line"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out / "slurm" / "job.sbatch"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The script of a hostile spec is valid bash (bash -n), and run with a stand-in binary it
+// passes exactly the given arguments; its manifest names exactly the given sessions.
+TEST_F(GazeflowSlurm, HostileSpecsGiveValidScriptsAndExactArguments) {
+  const fs::path dir = root_ / "hostile";
+  const fs::path bin = dir / "bin it's \"gazeflow\"";
+  fs::create_directories(dir);
+  // The stand-in prints each argument NUL-terminated.
+  std::ofstream(bin) << "#!/bin/sh\nprintf '%s\\0' \"$0\" \"$@\"\n";
+  fs::permissions(bin, fs::perms::owner_all);
+  SlurmJobSpec spec;
+  spec.gazeflow = bin.string();
+  spec.root = (dir / "root caf\xc3\xa9(1)$x`y`").string();
+  spec.root.erase(spec.root.find(' '), 1);  // ROOT has no space: it is in #SBATCH --output
+  spec.sessions_per_task = 2;
+  spec.cpus_per_task = 3;
+  spec.partition = "gpu,batch";
+  spec.time_limit = "1-00:00:00";
+  spec.batch_args = {"--tasks", "/t/a\nb 'c' \"d\" $(id) `id` \\ ;|&", "--gaze", "--x", "",
+                     "\xff\xfe", "*"};
+  for (const char* n : {"odd[1]", "odd1", " lead", "trail ", "new\nline", "#h", "\xff", "b\\s"})
+    spec.sessions.push_back((dir / "s" / n).string());
+  std::string script_path;
+  int tasks = 0;
+  const Status w = write_slurm_job(spec, &script_path, &tasks);
+  ASSERT_TRUE(w.ok()) << w.message();
+  EXPECT_EQ(tasks, 4);
+  const std::string q = quote::shell(script_path);
+  EXPECT_EQ(std::system(("bash -n " + q).c_str()), 0) << slurp(script_path);
+  const fs::path argv_file = dir / "argv";
+  const int rc = std::system(("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=5 bash " + q + " >" +
+                              quote::shell(argv_file.string())).c_str());
+  ASSERT_EQ(rc, 0) << slurp(script_path);
+  std::vector<std::string> argv;
+  const std::string raw = slurp(argv_file);
+  for (size_t b = 0, e; (e = raw.find('\0', b)) != std::string::npos; b = e + 1)
+    argv.push_back(raw.substr(b, e - b));
+  const std::string sd = spec.root + "/slurm";
+  std::vector<std::string> expected = {spec.gazeflow, "batch", "--manifest", sd + "/manifest.txt",
+                                       "--share", "1/4", "-o", spec.root, "--batch-json",
+                                       sd + "/batch-1.json", "-j", "5"};
+  expected.insert(expected.end(), spec.batch_args.begin(), spec.batch_args.end());
+  EXPECT_EQ(argv, expected);
+  std::vector<std::string> back;
+  ASSERT_TRUE(read_manifest(sd + "/manifest.txt", &back).ok());
+  EXPECT_EQ(back, spec.sessions);
+  // Only comments, #SBATCH lines and the two commands: no value started a line of its own.
+  const std::string text = slurp(script_path);
+  const std::string head = text.substr(0, text.find("\nset -eu\n"));
+  std::istringstream lines(head);
+  for (std::string line; std::getline(lines, line);)
+    EXPECT_EQ(line[0], '#') << quote::c_escape(line);
+  EXPECT_NE(text.find("#SBATCH --output=" + sd + "/task-%a.log\n"), std::string::npos);
+}
+
+// The slurm_script fuzz target checks the script's structure only; here every committed input
+// of it (perf/fuzz/corpus and regressions) that makes a script goes through bash -n itself.
+TEST_F(GazeflowSlurm, FuzzCorpusScriptsPassBashSyntaxCheck) {
+  const fs::path fuzz = fs::path(GAZEFLOW_SOURCE_DIR) / "perf" / "fuzz";
+  int scripts = 0;
+  for (const char* sub : {"corpus", "regressions"}) {
+    std::error_code ec;
+    for (fs::directory_iterator it(fuzz / sub / "slurm_script", ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string bytes = slurp(it->path());
+      const SlurmJobSpec spec = fuzz::slurm_input::decode(
+          reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+      std::string text;
+      if (!slurm_script(spec, parts_for(spec.sessions.size(), spec.sessions_per_task), &text).ok())
+        continue;
+      const fs::path file = root_ / "corpus_job.sbatch";
+      std::ofstream(file, std::ios::binary) << text;
+      EXPECT_EQ(std::system(("bash -n " + quote::shell(file.string())).c_str()), 0) << it->path();
+      ++scripts;
+    }
+  }
+  EXPECT_GE(scripts, 2);
 }
 
 }  // namespace
