@@ -1,6 +1,6 @@
 // The content fingerprint of a 10-minute session (18 000 stereo pairs at 30 fps, 36 000 PNG
 // files): what reading and hashing every input file costs at the start of a run, at a batch's
-// resume check and at `slurm --collect`. The frames are 30 rendered driving pairs, hard-linked
+// resume check and at `slurm --collect`. The frames are 45 rendered driving pairs, hard-linked
 // over and over, so the session takes no disk space: the figure is the warm page-cache cost
 // (XXH3 over bytes already in memory, plus the opens), not the disk's read speed.
 #include <benchmark/benchmark.h>
@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace gazeflow;
 
-constexpr int kRendered = 30;             // distinct pairs rendered
+constexpr int kRendered = 45;             // distinct pairs rendered (the shortest session)
 constexpr int kFrames = 10 * 60 * 30;     // a 10-minute session at 30 fps
 
 std::string g_session;

@@ -8,6 +8,7 @@
 
 #include "host/cli/args.h"
 #include "host/cli/command.h"
+#include "host/io/output_files.h"
 #include "host/io/path_safety.h"
 #include "host/run/batch_json.h"
 #include "host/run/batch_share.h"
@@ -84,17 +85,9 @@ BatchEntry skipped_entry(const std::string& name, const std::string& session,
   e.session = session;
   e.status = "skipped";
   e.output = out;
-  auto number = [&](const char* k) {
-    const json::Value* v = summary.find(k);
-    return v && v->is_number() ? v->number : 0.0;
-  };
   e.has_summary = true;
-  e.frames = static_cast<int>(number("frames"));
-  e.frames_with_pose = static_cast<int>(number("frames_with_pose"));
-  const json::Value* init = summary.find("init_frame");
-  e.init_frame = init && init->is_number() ? static_cast<int>(init->number) : -1;
-  e.wall_s = number("wall_s");
-  e.fps = number("fps");
+  // Range-checked already: is_complete_output ran check_run_summary on this summary.
+  (void)run_numbers_of(summary, out + "/" + output_files::kSummary, &e);
   // A finished run that never found a face keeps its exit code: the batch ends as it would
   // have without the interruption.
   if (e.init_frame < 0) e.exit_code = kExitNoFace;

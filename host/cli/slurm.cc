@@ -43,7 +43,9 @@ const char* const kUsage =
     "                           (see gazeflow batch --help)\n"
     "\n"
     "exit codes: 0 ok; 1 bad input (manifest, unwritable ROOT, sbatch failed), and for\n"
-    "--collect when a session failed or is missing; 2 usage error.\n";
+    "--collect when a session failed or is missing; 2 usage error, also a ROOT, --partition\n"
+    "or --time that cannot be written into an #SBATCH line (whitespace, a control character,\n"
+    "a quote, a backslash, '#', and in ROOT '%').\n";
 
 std::string self_path() {
   char buf[PATH_MAX];

@@ -38,7 +38,8 @@ Status check_summary_numbers(const json::Value& summary, const std::string& path
     if (Status s = json::get_int(*st, key, json::kCount, in_st, &n); !s.ok()) return s;
   if (const json::Value* events = st->find("event_counts"); events && events->is_object())
     for (const auto& [kind, count] : events->object)
-      if (Status s = json::get_int(*events, kind, json::kCount, in_st + ": event_counts", &n); !s.ok())
+      if (Status s = json::get_int(*events, kind, json::kCount, in_st + ": event_counts", &n);
+          !s.ok())
         return s;
   return Status::Ok();
 }

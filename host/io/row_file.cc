@@ -18,7 +18,11 @@ Status RowFile::open(const std::string& path, const std::string& header) {
   path_ = path;
   size_ = 0;
   failed_ = Status::Ok();
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // O_NOFOLLOW: a link planted at an output's name never truncates the file it points to
+  // (docs/guarantees.md, "Outputs never touch inputs").
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd_ < 0 && errno == ELOOP)
+    return Status::Error(path + ": is a symbolic link: not followed, not overwritten");
   if (fd_ < 0) return Status::Error(path + ": cannot open for writing: " + std::strerror(errno));
   return append(header);
 }

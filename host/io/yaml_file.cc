@@ -56,7 +56,8 @@ bool single_map_document(const std::string& text) {
 Status open_yaml(const std::string& path, cv::FileStorage* fs) {
   std::error_code ec;
   const std::filesystem::file_status st = std::filesystem::status(path, ec);
-  if (st.type() == std::filesystem::file_type::not_found) return Status::Error(path + ": no such file");
+  if (st.type() == std::filesystem::file_type::not_found)
+    return Status::Error(path + ": no such file");
   if (st.type() == std::filesystem::file_type::directory)
     return Status::Error(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
@@ -75,7 +76,8 @@ Status open_yaml(const std::string& path, cv::FileStorage* fs) {
   // holding a newline as YAML text, not as a file name, and reading the file again would
   // parse whatever it holds by then.
   try {
-    if (!fs->open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML))
+    const int flags = cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML;
+    if (!fs->open(text, flags))
       return Status::Error(path + ": not a valid OpenCV YAML file");
   } catch (const std::exception&) {  // cv::Exception, std::length_error
     return Status::Error(path + ": not a valid OpenCV YAML file");

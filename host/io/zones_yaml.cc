@@ -112,6 +112,12 @@ Status load_zones(const std::string& path, std::vector<Zone>* zones) {
 }
 
 Status save_zones(const std::string& path, const std::vector<Zone>& zones) {
+  // The reader's name rule on writing too: a name is then plain YAML (letters, digits, _ - .)
+  // and needs no quoting, and what is written always reads back.
+  for (size_t i = 0; i < zones.size(); ++i)
+    if (!valid_zone_name(zones[i].name))
+      return Status::Error(path + ": zones[" + std::to_string(i) + "]: name '" + zones[i].name +
+                           "' is not 1-64 letters, digits, '_', '-' or '.'");
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   fs << "zones" << "[";
   for (const auto& z : zones) {

@@ -1,6 +1,8 @@
 // Rig arguments of `gazeflow live`: sim:// URIs, session directories, rig files.
 #include "host/live/rig_spec.h"
 
+#include "host/io/yaml_file.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -98,11 +100,8 @@ Status parse_query(const std::string& arg, const std::string& query, RigSpec* r)
 
 Status read_rig_file(const std::string& path, RigSpec* r) {
   cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ)) return Status::Error(path + ": cannot read rig file");
-  } catch (const cv::Exception& e) {
-    return Status::Error(path + ": not a YAML rig file");
-  }
+  // The shared reader: paths with a newline work, a missing file says so (docs/guarantees.md).
+  if (Status s = open_yaml(path, &fs); !s.ok()) return s;
   const fs::path dir = fs::path(path).parent_path();
   auto text = [&](const char* key, std::string* out, bool required) -> Status {
     const cv::FileNode n = fs[key];

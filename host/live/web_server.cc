@@ -6,21 +6,21 @@
 // of its own or is refused at once, and its whole request has one deadline.
 #include "host/live/web_server.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <arpa/inet.h>
+#include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
 #include <functional>
 #include <mutex>
-#include <netinet/in.h>
 #include <thread>
 #include <vector>
 

@@ -37,13 +37,13 @@ Page batch_page(const std::string& root, const std::vector<BatchSession>& sessio
     const double prc = 100 * number(at(st, "prc"));
     ds.add_row({quote::csv_field(e.name), CsvDataset::num(prc, 2),
                 CsvDataset::num(e.has_summary ? e.fps : std::nan(""), 2)});
-    int events = 0;
+    int64_t events = 0;  // each count is at most INT_MAX (range-checked at load), their sum not
     if (const json::Value* c = at(st, "event_counts"))
       for (const char* k : event_kind::kAll) {
         const double v = number(c->find(k));
         if (!(v > 0)) continue;
         ev.add_row({quote::csv_field(e.name), k, CsvDataset::num(v, 0)});
-        events += static_cast<int>(v);
+        events += static_cast<int64_t>(v);
       }
     // The link is a URL: each segment percent-encoded and "./" in front, so that a folder
     // named "javascript:alert(1)" is a relative path and not a scheme (quote::relative_url).

@@ -12,6 +12,7 @@
 #include "host/io/csv.h"
 #include "host/io/json.h"
 #include "host/io/output_files.h"
+#include "host/io/quote.h"
 #include "host/run/complete_output.h"
 #include "host/run/manifest.h"
 #include "host/run/output_names.h"
@@ -24,19 +25,11 @@ namespace {
 
 double number(const json::Value* v) { return v && v->is_number() ? v->number : std::nan(""); }
 
-// RFC 4180 quoting where a field needs it (paths may hold commas); pandas reads it.
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string o = "\"";
-  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
-}
-
 std::string row_of(const BatchEntry& e) {
-  std::string r = field(e.name) + "," + field(e.session) + "," + e.status + "," +
+  std::string r = quote::csv_field(e.name) + "," + quote::csv_field(e.session) + "," + e.status + "," +
                   std::to_string(e.exit_code);
   json::Value sum;
-  const bool have = (e.status == "done" || e.status == "no_face") &&
+  const bool have = (e.status == "done" || e.status == "skipped" || e.status == "no_face") &&
                     json::parse_file(e.output + "/" + output_files::kSummary, &sum).ok();
   const json::Value* st = have ? sum.find("statistics") : nullptr;
   auto cell = [&](const json::Value* v) {
@@ -160,7 +153,10 @@ Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* ent
       if (Status s = run_numbers_of(sum, out + "/" + output_files::kSummary, &checked); !s.ok())
         return s;
       checked.output = out;
-      checked.status = checked.init_frame < 0 ? "no_face" : "done";
+      // As its task reported it (a resubmitted task skips what an earlier one finished),
+      // now that it verifies; unreported and verified: done.
+      if (!reported_finished) checked.status = "done";
+      if (checked.init_frame < 0) checked.status = "no_face";
       checked.exit_code = checked.init_frame < 0 ? 3 : 0;
       checked.error.clear();
       entries->push_back(std::move(checked));

@@ -70,7 +70,8 @@ Status run_numbers_of(const json::Value& v, const std::string& where, BatchEntry
                                  {"frames_with_pose", &e->frames_with_pose}})
     if (Status s = json::get_int(v, key, json::kFrameCount, where, out); !s.ok()) return s;
   if (init && !init->is_null())
-    if (Status s = json::get_int(v, "init_frame", json::kFrameOrNone, where, &e->init_frame); !s.ok())
+    if (Status s = json::get_int(v, "init_frame", json::kFrameOrNone, where, &e->init_frame);
+        !s.ok())
       return s;
   if (Status s = json::get_real(v, "wall_s", json::kSeconds, where, &e->wall_s); !s.ok()) return s;
   return json::get_real(v, "fps", json::kRate, where, &e->fps);

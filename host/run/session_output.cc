@@ -25,7 +25,7 @@ SessionOutput::~SessionOutput() {
 
 Status SessionOutput::take_marker() {
   const std::string path = marker_path();
-  marker_fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  marker_fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);  // never a planted link
   if (marker_fd_ < 0) return Status::Error(path + ": cannot create run marker: " + std::strerror(errno));
   // The lock dies with the process, so a killed run never blocks the next one.
   if (::flock(marker_fd_, LOCK_EX | LOCK_NB) != 0) {

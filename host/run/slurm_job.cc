@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "host/io/atomic_file.h"
 #include "host/io/json.h"
@@ -75,6 +76,11 @@ Status slurm_script(const SlurmJobSpec& spec, int tasks, std::string* script) {
   return Status::Ok();
 }
 
+namespace {
+// Bytes read of an existing job file to tell whether gazeflow slurm wrote it.
+constexpr size_t kOwnHeadBytes = 4096;
+}  // namespace
+
 Status write_slurm_job(const SlurmJobSpec& spec, std::string* script, int* tasks) {
   namespace fs = std::filesystem;
   // Everything is checked and composed before the first file is written.
@@ -84,6 +90,24 @@ Status write_slurm_job(const SlurmJobSpec& spec, std::string* script, int* tasks
   if (Status s = resolved_list(spec.sessions, &manifest); !s.ok()) return s;
   const std::string dir = spec.root + "/slurm";
   std::error_code ec;
+  // ROOT/slurm of an earlier job is rewritten; a folder of the user's own by that name is not
+  // (docs/guarantees.md): each of our three files must be absent or ours.
+  for (const char* name : {"manifest.txt", "job.json", "job.sbatch"}) {
+    const std::string p = dir + "/" + name;
+    if (!fs::exists(fs::symlink_status(p, ec))) continue;
+    std::ifstream in(p, std::ios::binary);
+    std::string head(kOwnHeadBytes, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(in.gcount()));
+    const bool ours = fs::is_regular_file(fs::symlink_status(p, ec)) &&
+                      (head.rfind(kResolvedListHeader, 0) == 0 ||
+                       head.rfind("# gazeflow slurm:", 0) == 0 ||  // an older job's manifest
+                       head.find("Written by gazeflow slurm") != std::string::npos ||
+                       head.find("\"batch_args\"") != std::string::npos);
+    if (!ours)
+      return Status::Error(p + ": exists and was not written by gazeflow slurm: not overwritten "
+                           "(choose another -o)");
+  }
   fs::create_directories(dir, ec);
   if (ec) return Status::Error(dir + ": cannot create: " + ec.message());
   *tasks = n_tasks;

@@ -49,9 +49,10 @@ inline SlurmJobSpec decode(const uint8_t* data, size_t size) {
 }
 
 // The words bash makes of one command line in the subset the script writer uses: words split at
-// spaces; '...' literal; "..." with \ before $ ` " \ and $NAME or ${NAME:-DEFAULT} from `env`.
-// Anything else the shell would act on (an unquoted $ ` ; | & < > ( ) \ or a tab or newline,
-// or an unterminated quote) makes it return false: a value escaped its quotes.
+// spaces; '...' literal; \X outside quotes is X; "..." with \ before $ ` " \ and $NAME or
+// ${NAME:-DEFAULT} from `env`. Anything else the shell would act on (an unquoted $ ` ; | & < >
+// ( ), a tab or newline, or an unterminated quote) makes it return false: a value escaped
+// its quotes.
 inline bool shell_words(std::string_view line, const std::map<std::string, std::string>& env,
                         std::vector<std::string>* words) {
   auto expand = [&](size_t* i, std::string* w) {  // at '$'
@@ -105,7 +106,10 @@ inline bool shell_words(std::string_view line, const std::map<std::string, std::
           w += line[i];
         }
       }
-    } else if (std::string_view("$`;|&<>()\\\t\n").find(c) != std::string_view::npos) {
+    } else if (c == '\\') {
+      if (i + 1 >= line.size() || line[i + 1] == '\n') return false;  // no line continuations
+      w += line[++i];
+    } else if (std::string_view("$`;|&<>()\t\n").find(c) != std::string_view::npos) {
       return false;
     } else {
       w += c;

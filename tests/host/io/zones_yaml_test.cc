@@ -69,5 +69,21 @@ TEST(ZonesYaml, BadZonesNameTheEntryAndTheProblem) {
   EXPECT_EQ(zones.size(), 2u);
 }
 
+// A name that YAML would need quoted (a quote, a colon, a newline) is refused when written, so
+// zones.yml always reads back as written.
+TEST(ZonesYaml, NamesTheReaderWouldRefuseAreNotWritten) {
+  const std::string path = ::testing::TempDir() + "/zones_bad_name.yml";
+  std::remove(path.c_str());
+  for (const char* name : {"a\"b", "x: y", "line\nbreak", ""}) {
+    std::vector<Zone> zones = default_cabin_zones();
+    zones[1].name = name;
+    const Status s = save_zones(path, zones);
+    EXPECT_FALSE(s.ok()) << name;
+    EXPECT_NE(s.message().find("zones[1]"), std::string::npos) << s.message();
+  }
+  std::ifstream in(path);
+  EXPECT_FALSE(in.good());  // nothing written
+}
+
 }  // namespace
 }  // namespace gazeflow

@@ -167,5 +167,24 @@ TEST_F(OutputSafety, CollectVerifiesEveryOutputInsteadOfRememberingIt) {
   EXPECT_EQ(slurp(out / "sessions.csv").find(",done,"), std::string::npos);
 }
 
+// ROOT/slurm of an earlier job is rewritten; a user's own folder of that name is not.
+TEST_F(OutputSafety, SlurmNeverWritesOverAFolderOfTheUsersOwn) {
+  const std::string s = session_in("sl_in", "s1", 3);
+  const fs::path m = root_ / "sl_in" / "sessions.txt";
+  std::ofstream(m) << "s1\n";
+  const fs::path out = root_ / "sl_out";
+  fs::create_directories(out / "slurm");
+  std::ofstream(out / "slurm" / "job.sbatch") << "#!/bin/bash\n# my own job\n";
+  const std::string cmd = "slurm --manifest " + m.string() + " -o " + out.string() + kOpts;
+  const Result r = gazeflow(cmd);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(slurp(out / "slurm" / "job.sbatch"), "#!/bin/bash\n# my own job\n");
+  EXPECT_FALSE(fs::exists(out / "slurm" / "manifest.txt"));
+  fs::remove(out / "slurm" / "job.sbatch");
+  ASSERT_EQ(gazeflow(cmd).code, 0);
+  EXPECT_EQ(gazeflow(cmd + " --seed 3").code, 0);  // its own files: rewritten
+}
+
 }  // namespace
 }  // namespace gazeflow

@@ -171,6 +171,8 @@ TEST(SessionAnalytics, EventsAndStatisticsThroughTheOutput) {
 TEST(SessionAnalytics, WithoutAnalyticsNoEventsFileAndNoKeys) {
   ScopedDir dir("off");
   fs::create_directories(dir.path());
+  // An earlier run's folder (its poses.csv says so) with its events.csv.
+  std::ofstream(dir.path() + "/poses.csv") << kPosesHeader << "\n";
   std::ofstream(dir.path() + "/events.csv") << "left over from an earlier run\n";
   SessionOutput out;
   ASSERT_TRUE(out.open(dir.path()).ok());

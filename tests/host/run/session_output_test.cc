@@ -192,5 +192,24 @@ TEST(SessionOutputDir, AnEarlierRunIsReplacedAndOtherFilesStay) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/summary.json"));
 }
 
+// A link planted at an output's name is never followed: its target keeps its bytes.
+TEST(SessionOutputDir, ALinkAtAnOutputNameIsNotFollowed) {
+  const std::string dir = temp_dir("link");
+  std::filesystem::create_directories(dir);
+  const std::string target = dir + "/precious.txt";
+  { std::ofstream(target) << "keep\n"; }
+  for (const char* name : {"poses.csv", ".gazeflow-run"}) {
+    std::filesystem::remove(dir + "/poses.csv");
+    std::filesystem::remove(dir + "/.gazeflow-run");
+    std::filesystem::create_symlink(target, dir + "/" + name);
+    SessionOutput out;
+    EXPECT_FALSE(out.open(dir).ok()) << name;
+    std::ifstream in(target);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "keep") << name;
+  }
+}
+
 }  // namespace
 }  // namespace gazeflow
