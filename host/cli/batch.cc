@@ -10,6 +10,7 @@
 #include "host/cli/command.h"
 #include "host/io/output_files.h"
 #include "host/io/path_safety.h"
+#include "host/io/quote.h"
 #include "host/run/batch_json.h"
 #include "host/run/batch_share.h"
 #include "host/run/complete_output.h"
@@ -237,19 +238,21 @@ int run_batch(int argc, char** argv) {
     code = worse_exit(code, kExitBadInput);
   }
 
+  // Names as the table shows them: a newline or a byte that is not UTF-8 in a folder name
+  // would break the table's lines, so they are C-escaped here (the files keep the real ones).
   size_t width = 7;
-  for (const auto& n : out_names) width = std::max(width, n.size());
+  for (const auto& n : out_names) width = std::max(width, quote::c_escape(n).size());
   std::printf("%-*s  exit  frames    pose  init    fps  note\n", static_cast<int>(width), "session");
   for (const BatchEntry& e : entries) {
     const std::string note =
         e.status == "skipped" ? "skipped: finished already" : e.error;
     if (e.has_summary)
       std::printf("%-*s  %4d  %6d  %6d  %4d  %5.1f  %s\n", static_cast<int>(width),
-                  e.name.c_str(), e.exit_code, e.frames, e.frames_with_pose, e.init_frame,
+                  quote::c_escape(e.name).c_str(), e.exit_code, e.frames, e.frames_with_pose, e.init_frame,
                   e.fps, note.c_str());
     else
       std::printf("%-*s  %4d  %6s  %6s  %4s  %5s  %s\n", static_cast<int>(width),
-                  e.name.c_str(), e.exit_code, "-", "-", "-", "-", note.c_str());
+                  quote::c_escape(e.name).c_str(), e.exit_code, "-", "-", "-", "-", note.c_str());
     code = worse_exit(code, e.exit_code);
   }
   if (batch.requests > 0)

@@ -10,6 +10,7 @@
 #include "host/cli/args.h"
 #include "host/cli/command.h"
 #include "host/io/path_safety.h"
+#include "host/io/quote.h"
 #include "host/run/batch_collect.h"
 #include "host/run/manifest.h"
 #include "host/run/run_options.h"
@@ -63,10 +64,10 @@ int collect(const std::string& root) {
   std::printf("%-20s  %-11s  frames    pose     fps\n", "session", "status");
   for (const BatchEntry& e : entries) {
     if (e.has_summary)
-      std::printf("%-20s  %-11s  %6d  %6d  %6.1f\n", e.name.c_str(), e.status.c_str(), e.frames,
+      std::printf("%-20s  %-11s  %6d  %6d  %6.1f\n", quote::c_escape(e.name).c_str(), e.status.c_str(), e.frames,
                   e.frames_with_pose, e.fps);
     else
-      std::printf("%-20s  %-11s  %6s  %6s  %6s  %s\n", e.name.c_str(), e.status.c_str(), "-",
+      std::printf("%-20s  %-11s  %6s  %6s  %6s  %s\n", quote::c_escape(e.name).c_str(), e.status.c_str(), "-",
                   "-", "-", e.error.c_str());
     bad += e.status == "failed" || e.status == "missing" || e.status == "interrupted" ||
            e.status == "stale";

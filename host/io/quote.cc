@@ -128,31 +128,50 @@ std::string csv_field(std::string_view s) {
   return o + "\"";
 }
 
-std::string yaml(std::string_view s) {
-  std::string o = "\"";
+// The escapes YAML's double-quoted scalars and the C-style lists share: a backslash, the three
+// whitespace controls by letter, other controls as \xHH; valid UTF-8 as it is. They differ
+// in the double quote (YAML's delimiter) and in a byte that is not UTF-8: YAML text must be
+// Unicode (U+FFFD), a list keeps the byte (\xHH).
+namespace {
+
+enum class Dialect { kYaml, kList };
+
+void escape_into(std::string_view s, Dialect d, std::string* o) {
   for (size_t i = 0; i < s.size(); ++i) {
     const auto c = static_cast<unsigned char>(s[i]);
     if (c >= 0x80) {
       const size_t n = utf8_length(s, i);
       if (n == 0) {
-        o += "\\uFFFD";
+        *o += d == Dialect::kYaml ? std::string("\\uFFFD") : "\\x" + hex_byte(c);
       } else {
-        o.append(s.substr(i, n));
+        o->append(s.substr(i, n));
         i += n - 1;
       }
       continue;
     }
     switch (c) {
-      case '\\': o += "\\\\"; break;
-      case '"': o += "\\\""; break;
-      case '\n': o += "\\n"; break;
-      case '\r': o += "\\r"; break;
-      case '\t': o += "\\t"; break;
+      case '\\': *o += "\\\\"; break;
+      case '\n': *o += "\\n"; break;
+      case '\r': *o += "\\r"; break;
+      case '\t': *o += "\\t"; break;
+      case '"':
+        if (d == Dialect::kYaml) {
+          *o += "\\\"";
+          break;
+        }
+        [[fallthrough]];
       default:
-        if (is_control(c)) o += "\\x" + hex_byte(c);
-        else o += static_cast<char>(c);
+        if (is_control(c)) *o += "\\x" + hex_byte(c);
+        else *o += static_cast<char>(c);
     }
   }
+}
+
+}  // namespace
+
+std::string yaml(std::string_view s) {
+  std::string o = "\"";
+  escape_into(s, Dialect::kYaml, &o);
   return o + "\"";
 }
 
@@ -161,28 +180,7 @@ std::string json(std::string_view s) { return json::quote(s); }
 std::string c_escape(std::string_view s) {
   std::string o;
   o.reserve(s.size());
-  for (size_t i = 0; i < s.size(); ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c >= 0x80) {
-      const size_t n = utf8_length(s, i);
-      if (n == 0) {
-        o += "\\x" + hex_byte(c);
-      } else {
-        o.append(s.substr(i, n));
-        i += n - 1;
-      }
-      continue;
-    }
-    switch (c) {
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': o += "\\r"; break;
-      default:
-        if (is_control(c)) o += "\\x" + hex_byte(c);
-        else o += static_cast<char>(c);
-    }
-  }
+  escape_into(s, Dialect::kList, &o);
   return o;
 }
 
@@ -225,6 +223,19 @@ bool c_unescape(std::string_view s, std::string* out, std::string* error) {
     }
   }
   *out = std::move(o);
+  return true;
+}
+
+bool is_utf8(std::string_view s) {
+  for (size_t i = 0; i < s.size();) {
+    if (static_cast<unsigned char>(s[i]) < 0x80) {
+      ++i;
+      continue;
+    }
+    const size_t n = utf8_length(s, i);
+    if (n == 0) return false;
+    i += n;
+  }
   return true;
 }
 

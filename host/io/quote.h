@@ -50,6 +50,8 @@ std::string json(std::string_view s);
 // 0x7f and for each byte that is not part of a valid UTF-8 sequence. The result is one line
 // of printable ASCII and UTF-8 text; c_unescape gives back exactly `s`.
 std::string c_escape(std::string_view s);
+// True when `s` is valid UTF-8 (RFC 3629), i.e. a JSON or YAML string can carry it as it is.
+bool is_utf8(std::string_view s);
 // The inverse of c_escape. Refuses (false, *error says what) an unknown escape, a \x without
 // two hex digits, a trailing backslash and a raw byte below 0x20 or 0x7f (c_escape never
 // writes one: such a file was edited or converted, e.g. CRLF).

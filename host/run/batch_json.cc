@@ -1,6 +1,8 @@
 // batch.json writer and reader.
 #include "host/run/batch_json.h"
 
+#include "host/io/quote.h"
+
 #include <cmath>
 #include <map>
 #include <utility>
@@ -42,6 +44,9 @@ std::string batch_json(const std::vector<BatchEntry>& entries) {
   for (const BatchEntry& e : entries) {
     w.begin_object();
     w.key("name").value(e.name);
+    // JSON holds Unicode only: a folder name that is not UTF-8 (U+FFFD in "name") travels
+    // C-escaped as well, so that readers find the folder (docs/formats.md).
+    if (!quote::is_utf8(e.name)) w.key("name_bytes").value(quote::c_escape(e.name));
     w.key("session").value(e.session);
     w.key("status").value(e.status);
     w.key("exit_code").value(e.exit_code);
@@ -80,6 +85,13 @@ Status run_numbers_of(const json::Value& v, const std::string& where, BatchEntry
 Status batch_entry_of(const json::Value& e, const std::string& where, BatchEntry* out) {
   BatchEntry b;
   b.name = text(e.find("name"));
+  if (const json::Value* bytes = e.find("name_bytes")) {
+    std::string name, why;
+    if (bytes->type != json::Value::Type::kString || !quote::c_unescape(bytes->string, &name, &why))
+      return Status::Error(where + ": session '" + b.name + "': 'name_bytes' is not a C-escaped name" +
+                           (why.empty() ? "" : " (" + why + ")"));
+    b.name = name;
+  }
   b.session = text(e.find("session"));
   b.status = text(e.find("status"));
   b.exit_code = 1;  // an entry without one did not end well

@@ -3,10 +3,10 @@
 #include "host/io/atomic_file.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
+
+#include "tests/host/temp_tree.h"
 
 namespace gazeflow {
 namespace {
@@ -15,19 +15,13 @@ namespace fs = std::filesystem;
 class ReplaceOutput : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("gazeflow_replace_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_ / "new");
     put("new/poses.csv", "new");
     put("new/summary.json", "{}");
   }
-  void TearDown() override { fs::remove_all(root_); }
-  void put(const std::string& rel, const std::string& text) {
-    fs::create_directories((root_ / rel).parent_path());
-    std::ofstream(root_ / rel) << text;
-  }
-  std::string at(const std::string& rel) const { return (root_ / rel).string(); }
-  fs::path root_;
+  void put(const std::string& rel, const std::string& text) { tree_.put(rel, text); }
+  std::string at(const std::string& rel) const { return tree_.at(rel); }
+  test::TempTree tree_{"gazeflow_replace"};
+  const fs::path& root_ = tree_.root();
 };
 
 TEST_F(ReplaceOutput, AnEarlierOutputIsReplaced) {

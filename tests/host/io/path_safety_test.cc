@@ -2,9 +2,10 @@
 #include "host/io/path_safety.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
+
+#include "tests/host/temp_tree.h"
 
 namespace gazeflow {
 namespace {
@@ -13,14 +14,12 @@ namespace fs = std::filesystem;
 class PathSafety : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("gazeflow_path_safety_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
     fs::create_directories(root_ / "pr" / "s1");
     fs::create_directories(root_ / "pr" / "s10");
   }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string at(const std::string& rel) const { return (root_ / rel).string(); }
-  fs::path root_;
+  std::string at(const std::string& rel) const { return tree_.at(rel); }
+  test::TempTree tree_{"gazeflow_path_safety"};
+  const fs::path& root_ = tree_.root();
 };
 
 TEST_F(PathSafety, TheFolderHoldingASessionIsRefused) {

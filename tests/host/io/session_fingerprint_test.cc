@@ -3,10 +3,8 @@
 #include "host/io/session_fingerprint.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
+#include "tests/host/temp_tree.h"
 
 namespace gazeflow {
 namespace {
@@ -15,24 +13,18 @@ namespace fs = std::filesystem;
 class Fingerprint : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("gazeflow_fingerprint_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
     put("rig.yml", "rig");
     put("left/000000.png", "AAAA");
     put("right/000000.png", "BBBB");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  void put(const std::string& rel, const std::string& text) {
-    fs::create_directories((dir_ / rel).parent_path());
-    std::ofstream(dir_ / rel, std::ios::binary | std::ios::trunc) << text;
-  }
+  void put(const std::string& rel, const std::string& text) { tree_.put(rel, text); }
   SessionFingerprint fp() {
     SessionFingerprint f;
-    const Status s = fingerprint_session(dir_.string(), &f);
+    const Status s = fingerprint_session(tree_.root().string(), &f);
     EXPECT_TRUE(s.ok()) << s.message();
     return f;
   }
-  fs::path dir_;
+  test::TempTree tree_{"gazeflow_fingerprint"};
 };
 
 TEST_F(Fingerprint, AFrameChangedAtTheSameSizeChangesIt) {

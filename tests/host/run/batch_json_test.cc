@@ -89,5 +89,20 @@ TEST_F(BatchJson, NumbersOutOfRangeAreErrorsNamingFileSessionKeyAndValue) {
   refused(R"("exit_code": -1)", "'exit_code' is -1, not an exit code");
 }
 
+// A folder name that is not UTF-8 survives batch.json (JSON strings are Unicode).
+TEST(BatchJsonNames, ANameThatIsNotUtf8ReadsBackExactly) {
+  const std::string path = ::testing::TempDir() + "/batch_json_bytes.json";
+  BatchEntry e;
+  e.name = "s\xff\xfe";
+  e.session = "in/s";
+  e.status = "done";
+  ASSERT_TRUE(write_batch_json(path, {e}).ok());
+  std::vector<BatchEntry> back;
+  const Status s = read_batch_json(path, &back);
+  ASSERT_TRUE(s.ok()) << s.message();
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].name, e.name);
+}
+
 }  // namespace
 }  // namespace gazeflow

@@ -88,11 +88,16 @@ class CliFixture : public ::testing::Test {
 
   static void TearDownTestSuite() { fs::remove_all(root_); }
 
-  static Result gazeflow(const std::string& args) {
+  static Result gazeflow(const std::string& args) { return gazeflow_in("", args); }
+
+  // `gazeflow args` run from the folder `cwd` ("" = the test's own), so that a command's
+  // relative paths, and any stray relative write, are there.
+  static Result gazeflow_in(const fs::path& cwd, const std::string& args) {
     static int n = 0;
     const fs::path out = root_ / ("stdout" + std::to_string(n)), err = root_ / ("stderr" + std::to_string(n));
     ++n;
-    const std::string cmd = std::string(GAZEFLOW_BINARY) + " " + args + " >" + out.string() +
+    const std::string cd = cwd.empty() ? "" : "cd '" + cwd.string() + "' && ";
+    const std::string cmd = cd + std::string(GAZEFLOW_BINARY) + " " + args + " >" + out.string() +
                             " 2>" + err.string() + " </dev/null";
     const int status = std::system(cmd.c_str());
     Result r;

@@ -12,22 +12,7 @@ namespace gazeflow {
 namespace {
 namespace fs = std::filesystem;
 
-class FileSafety : public CliFixture {
- protected:
-  // `gazeflow args` with the tree as working directory, so that a stray relative write shows.
-  static Result in_tree(const fs::path& tree, const std::string& args, const std::string& env = "") {
-    const fs::path out = root_ / "fs_stdout", err = root_ / "fs_stderr";
-    const std::string cmd = "cd '" + tree.string() + "' && " + env + " " +
-                            std::string(GAZEFLOW_BINARY) + " " + args + " >" + out.string() +
-                            " 2>" + err.string() + " </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-};
+class FileSafety : public CliFixture {};
 
 TEST_F(FileSafety, NoCommandChangesAnInputOrWritesOutsideItsOutput) {
   const fs::path tree = root_ / "fs_tree";
@@ -53,38 +38,37 @@ TEST_F(FileSafety, NoCommandChangesAnInputOrWritesOutsideItsOutput) {
   struct Step {
     std::string args;
     bool ok;  // expected to succeed (exit 0); else refused with a non-zero exit
-    std::string env;
   };
   const std::vector<Step> steps = {
-      {"run in/s1 -o out/run --export openface --tasks in/tasks.csv" + cpu, true, ""},
-      {"eval in/s1 out/run --quiet", true, ""},
-      {"report out/run", true, ""},
-      {"batch in/s1 in/s2 -o out/batch" + cpu, true, ""},
-      {"batch --manifest in/sessions.txt -o out/mbatch" + cpu, true, ""},
-      {"report --batch out/batch --no-eval", true, ""},
-      {"slurm --manifest in/sessions.txt -o out/slurm" + cpu, true, ""},
-      {"slurm --collect out/slurm", false, ""},  // before its tasks ran: missing, exit 1
-      {"live 'in/s1?name=a' -o out/live --duration 2" + cpu, true, ""},
+      {"run in/s1 -o out/run --export openface --tasks in/tasks.csv" + cpu, true},
+      {"eval in/s1 out/run --quiet", true},
+      {"report out/run", true},
+      {"batch in/s1 in/s2 -o out/batch" + cpu, true},
+      {"batch --manifest in/sessions.txt -o out/mbatch" + cpu, true},
+      {"report --batch out/batch --no-eval", true},
+      {"slurm --manifest in/sessions.txt -o out/slurm" + cpu, true},
+      {"slurm --collect out/slurm", false},  // before its tasks ran: missing, exit 1
+      {"live 'in/s1?name=a' -o out/live --duration 2" + cpu, true},
       {"calibrate --left 'in/calib/left*.jpg' --right 'in/calib/right*.jpg' --board 9x6 "
        "--square 25 -o out/rig.yml",
-       true, ""},
-      {"synth --scenario driving --seconds 1.5 --width 320 --height 240 --out out/synth", true, ""},
+       true},
+      {"synth --scenario driving --seconds 1.5 --width 320 --height 240 --out out/synth", true},
       // Refusals: each leaves everything as it was.
-      {"batch in/s1 -o in" + cpu, false, ""},
-      {"run in/s1 -o in/s1" + cpu, false, ""},
-      {"run in/s1 -o in/s1/out" + cpu, false, ""},
-      {"slurm --manifest in/sessions.txt -o in" + cpu, false, ""},
-      {"live 'in/s1?name=a' -o in/s1 --duration 1" + cpu, false, ""},
-      {"report out/run -o in/s1/report.html", false, ""},
-      {"report out/run -o in/tasks.csv", false, ""},
-      {"synth --scenario driving --seconds 1.5 --width 320 --height 240 --out in/s2", false, ""},
+      {"batch in/s1 -o in" + cpu, false},
+      {"run in/s1 -o in/s1" + cpu, false},
+      {"run in/s1 -o in/s1/out" + cpu, false},
+      {"slurm --manifest in/sessions.txt -o in" + cpu, false},
+      {"live 'in/s1?name=a' -o in/s1 --duration 1" + cpu, false},
+      {"report out/run -o in/s1/report.html", false},
+      {"report out/run -o in/tasks.csv", false},
+      {"synth --scenario driving --seconds 1.5 --width 320 --height 240 --out in/s2", false},
       {"calibrate --left 'in/calib/left*.jpg' --right 'in/calib/right*.jpg' --board 9x6 "
        "--square 25 -o in/calib/left01.jpg",
-       false, ""},
-      {"eval in/s1 in/s1", false, ""},
+       false},
+      {"eval in/s1 in/s1", false},
   };
   for (const Step& st : steps) {
-    const Result r = in_tree(tree, st.args, st.env);
+    const Result r = gazeflow_in(tree, st.args);
     if (st.ok)
       EXPECT_EQ(r.code, 0) << st.args << "\n" << r.err;
     else
@@ -98,7 +82,7 @@ TEST_F(FileSafety, NoCommandChangesAnInputOrWritesOutsideItsOutput) {
       EXPECT_EQ(std::system(cmd.c_str()), 0);
     }
   }
-  EXPECT_EQ(in_tree(tree, "slurm --collect out/slurm").code, 0);
+  EXPECT_EQ(gazeflow_in(tree, "slurm --collect out/slurm").code, 0);
 
   const TreeSnapshot after = snapshot_tree(tree);
   const std::vector<std::string> changes = tree_changes(before, after, {"out"});

@@ -3,10 +3,11 @@
 #include "host/sim/session_dir.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+
+#include "tests/host/temp_tree.h"
 
 namespace gazeflow {
 namespace {
@@ -14,18 +15,9 @@ namespace fs = std::filesystem;
 
 class SimSessionDir : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("gazeflow_sim_dir_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  void put(const std::string& rel, const std::string& text = "x") {
-    fs::create_directories((root_ / rel).parent_path());
-    std::ofstream(root_ / rel) << text;
-  }
-  std::string at(const std::string& rel) const { return (root_ / rel).string(); }
-  fs::path root_;
+  void put(const std::string& rel, const std::string& text = "x") { tree_.put(rel, text); }
+  std::string at(const std::string& rel) const { return tree_.at(rel); }
+  test::TempTree tree_{"gazeflow_sim_dir"};
 };
 
 TEST_F(SimSessionDir, ARecordedSessionIsLeftUntouched) {
