@@ -5,6 +5,13 @@
 #include <algorithm>
 
 namespace gazeflow {
+namespace {
+
+double micros_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
 
 void KernelBatcher::submit(std::shared_ptr<KernelRequest> request) {
   queue_.push(std::move(request));
@@ -39,6 +46,7 @@ std::unique_ptr<KernelBatch> KernelBatcher::submit_pending() {
   batch->results.assign(batch->jobs.size(), NccResult{});
   if (!batch->runnable.empty()) {
     ++dispatches_;
+    batch->submitted_at = std::chrono::steady_clock::now();
     batch->submitted = kernel_.submit(batch->images, batch->jobs, batch->results, {}, nullptr,
                                       &batch->ticket);
   }
@@ -60,11 +68,16 @@ std::vector<std::shared_ptr<KernelRequest>> KernelBatcher::complete(
         k += q->jobs.size();
         q->status = Status::Ok();
       }
+      // Diagnostics only (StageTimes): the batch's wall time is each of its requests' time.
+      const double us = micros_since(batch->submitted_at);
+      for (const auto& q : batch->runnable) q->kernel_us = us;
     } else {
       // Attribute the failure: each request alone, so one session's bad job fails only it.
       for (const auto& q : batch->runnable) {
         ++dispatches_;
+        const auto t0 = std::chrono::steady_clock::now();
         q->status = kernel_.run(q->images, q->jobs, q->results);
+        q->kernel_us = micros_since(t0);
       }
     }
   }

@@ -10,6 +10,7 @@
 // batcher.complete(std::move(b)) on another while the next batch is packed.
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -29,6 +30,9 @@ struct KernelRequest {
   std::span<const NccJob> jobs;
   std::span<NccResult> results;     // out: results[i] answers jobs[i]
   Status status;                    // out: the kernel's verdict for this request
+  // out: wall time of the kernel call that served it, submit to collect, in microseconds
+  // (shared by every request of a batch); diagnostics only (StageTimes).
+  double kernel_us = 0;
 };
 
 struct BatchStats {
@@ -48,6 +52,7 @@ struct KernelBatch {
   std::vector<NccResult> results;
   NccTicket ticket;
   Status submitted;  // NccKernel::submit's verdict
+  std::chrono::steady_clock::time_point submitted_at;  // for KernelRequest::kernel_us
 };
 
 class KernelBatcher {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -29,6 +30,7 @@ struct FrameWork final : KernelRequest {
   bool skip = false;  // the session stopped at an earlier frame: passes through untouched
   int claim = -1;     // >= 0: claimed from a source that splits decoding, decoded by `decode`
   Status decoded;     // that decoding's outcome, acted on in frame order by prepare
+  double decode_us = 0;  // reading this frame (StageTimes; diagnostics only)
   StereoFrame frame;
   cv::Mat image_store[2];  // {right, left}: what TrackRequest jobs index
   TrackRequest request;
@@ -47,6 +49,10 @@ std::string exception_text(std::exception_ptr e) {
   } catch (...) {
     return "unknown exception";
   }
+}
+
+double micros_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
 }
 
 std::string frame_prefix(const FrameWork& w) {
@@ -207,7 +213,9 @@ struct Session {
       Status st;
       bool got = false;
       try {
+        const auto t0 = std::chrono::steady_clock::now();
         got = splits ? spec.source->claim(&w->claim, &st) : spec.source->next(&w->frame, &st);
+        if (!splits) w->decode_us = micros_since(t0);
       } catch (...) {
         st = Status::Error("frame source: " + exception_text(std::current_exception()));
         got = false;
@@ -225,7 +233,9 @@ struct Session {
   WorkPtr run_decode(const WorkPtr& w) {
     if (w->end || w->claim < 0) return w;
     try {
+      const auto t0 = std::chrono::steady_clock::now();
       w->decoded = spec.source->decode(w->claim, &w->frame);
+      w->decode_us = micros_since(t0);
     } catch (...) {
       w->decoded = Status::Error("frame source: " + exception_text(std::current_exception()));
     }
@@ -262,6 +272,7 @@ struct Session {
       std::get<0>(out).try_put(w);
       return;
     }
+    w->request.times[PipelineStage::kDecode] = w->decode_us;
     if (w->request.has_ready || w->request.jobs.empty()) {
       std::get<0>(out).try_put(w);
       return;
@@ -285,9 +296,11 @@ struct Session {
   // session's graph tasks, which would hold this frame until that task ends (latency).
   void run_own_kernel(FrameWork& w) {
     try {
+      const auto t0 = std::chrono::steady_clock::now();
       w.status = tbb::this_task_arena::isolate([&] {
         return spec.kernel->run(w.images, w.jobs, w.results);
       });
+      w.kernel_us = micros_since(t0);
     } catch (...) {
       w.status = Status::Error(exception_text(std::current_exception()));
     }
@@ -298,6 +311,7 @@ struct Session {
       if (!w->status.ok()) {
         stop_processing(*w, "NCC kernel: " + w->status.message());
       } else {
+        w->request.times[PipelineStage::kNcc] = w->kernel_us;
         Status st;
         try {
           st = spec.processor->finish(w->frame, kernel, w->request, w->kernel_results, &w->result);

@@ -1,9 +1,9 @@
-// gazeflow live under load (docs/live.md, issue 11): N replayed rigs at F fps through a real
-// Mosquitto broker on a loopback port, for each N and F asked. Measures per rig the frames
-// tracked per second and dropped, and the latency from capture to the subscriber's receipt of
-// the pose message (p50 / p99, over the whole run and after a 2 s warm-up), and checks that no
-// result and no event is lost between poses.csv / events.csv and the broker. The frames are
-// pre-rendered (the simulator's render cost is measured and stated apart).
+// gazeflow live under load (docs/live.md "Real-time policy"): N replayed rigs at F fps through a
+// real Mosquitto broker on a loopback port, for each N and F asked. Measures per rig the frames
+// tracked per second and dropped, and the latency from capture to the subscriber's receipt of the
+// pose message (p50 / p99, over the whole run and after a 2 s warm-up), and checks that no result
+// and no event is lost between poses.csv / events.csv and the broker. The frames are pre-rendered
+// (the simulator's render cost is measured and stated apart).
 // Prints progress on stderr and the JSON result on stdout; writes it to --out FILE only.
 #include <mosquitto.h>
 #include <sys/wait.h>

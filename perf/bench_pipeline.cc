@@ -4,16 +4,22 @@
 // (aggregate throughput), one session without bundle adjustment (what BA costs on the frame
 // path), tracking alone on frames decoded beforehand, peak RSS per session, and decoding the
 // same frames from FFV1, MJPEG and H.264 videos (OpenCV's FFmpeg backend) against the PNG
-// folders. Prints the summary JSON; writes it only where told.
+// folders. And one session run as `gazeflow run` runs it on the CPU path with every frame's
+// StageTimes kept: the per-stage cost table of docs/pipeline.md ("Cost per stage"), printed
+// after the runs and written into the JSON as "cpu_1_session_stage_costs".
+// Prints the summary JSON; writes it only where told.
 //
 // Environment: GAZEFLOW_BENCH_FRAMES (default 60), GAZEFLOW_BENCH_SESSION (an existing
 // session dir instead of rendering), GAZEFLOW_BENCH_JSON (write the summary there, e.g.
-// perf/results/pipeline.json), GAZEFLOW_BENCH_SOFTWARE_VULKAN=1 (measure Vulkan on lavapipe).
+// perf/results/pipeline.json), GAZEFLOW_BENCH_SOFTWARE_VULKAN=1 (measure Vulkan on lavapipe),
+// GAZEFLOW_BENCH_STAGE_CSV (every frame's stage times and counts of the stage-cost run there).
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +30,7 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include <opencv2/videoio.hpp>
 
@@ -32,6 +39,10 @@
 #include "host/io/atomic_file.h"
 #include "host/io/json.h"
 #include "host/io/session_reader.h"
+#include "host/io/zones_yaml.h"
+#include "host/run/reader_source.h"
+#include "host/run/session_analytics.h"
+#include "host/run/session_output.h"
 #include "host/run/session_runner.h"
 #include "host/sim/simulator.h"
 #include "kernels/kernel_set.h"
@@ -391,6 +402,261 @@ double ratio(const std::string& a, const std::string& b) {
   return x->second.fps / y->second.fps;
 }
 
+// --- the per-stage cost table -------------------------------------------------------------
+
+// Every frame's record of one end-to-end CPU run, and the run's wall time.
+struct StageRun {
+  bool ok = false;
+  double wall_s = 0;
+  std::vector<StageTimes> frames;
+};
+StageRun g_stage_run;
+
+// One session through the session graph as run_sessions (host/run/session_runner.cc) sets it
+// up for the CPU backend: ReaderSource (PNG decoding split across frames in flight), the
+// session's own CPU kernels, the gaze stage against the session's zones, poses.csv and
+// events.csv row by row. Analytics and the row are timed apart (SessionOutput runs both in
+// one call). No fingerprint, no summary.json: neither is per frame.
+void bench_stage_costs(benchmark::State& state) {
+  const std::string& dir = session_dir();
+  KernelSet kernels;
+  if (Status s = make_kernel_set(KernelSetOptions::of(Backend::kCpu), &kernels); !s.ok()) {
+    state.SkipWithError(s.message().c_str());
+    return;
+  }
+  StageRun run;
+  for (auto _ : state) {
+    SessionReader reader;
+    RunOptions ro;
+    ro.backend = Backend::kCpu;
+    TrackerOptions to = tracker_options(ro);
+    const fs::path zones = fs::path(dir) / "zones.yml";
+    Status s = reader.open(dir);
+    if (s.ok()) {
+      if (fs::exists(zones)) s = load_zones(zones.string(), &to.gaze.zones);
+      else to.gaze.zones = default_cabin_zones();
+    }
+    std::unique_ptr<NccKernel> ncc = kernels.make_session_ncc();
+    std::unique_ptr<ProjectionKernel> projections = kernels.make_session_projections();
+    std::unique_ptr<TrackerProcessor> tracker;
+    if (s.ok()) s = TrackerProcessor::Create(reader.rig(), to, projections.get(), &tracker);
+    const fs::path out = g_tmp / "out_stage_costs";
+    SessionOutput output;
+    SessionAnalytics analytics;
+    if (s.ok()) s = output.open(out.string(), std::nullopt, reader.rig().fps);
+    if (s.ok()) s = analytics.open((out / "events_timed.csv").string(), AnalyticsOptions{}, {});
+    if (!s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+    ReaderSource source(reader, -1);
+    SessionGraph graph(*kernels.ncc, graph_options(ro, 1));
+    SessionSpec spec;
+    spec.source = &source;
+    spec.processor = tracker.get();
+    spec.kernel = ncc.get();
+    run.frames.clear();
+    spec.on_result = [&](const FrameResult& r) {
+      StageTimes t = r.times;
+      const auto t0 = Clock::now();
+      Status st = output.write(r);
+      const auto t1 = Clock::now();
+      if (st.ok()) st = analytics.add(r);
+      const auto t2 = Clock::now();
+      t[PipelineStage::kOutput] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+      t[PipelineStage::kAnalytics] = std::chrono::duration<double, std::micro>(t2 - t1).count();
+      run.frames.push_back(t);
+      return st;
+    };
+    Status ended;
+    spec.on_end = [&ended](const Status& e) { ended = e; };
+    graph.add_session(std::move(spec));
+    const auto t0 = Clock::now();
+    s = graph.run();
+    run.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (s.ok()) s = ended;
+    if (s.ok()) s = tracker->tracker().release(*ncc);
+    if (s.ok()) s = analytics.finish();
+    if (s.ok()) s = output.finish();
+    if (!s.ok()) {
+      state.SkipWithError(s.message().c_str());
+      return;
+    }
+  }
+  run.ok = !run.frames.empty();
+  state.counters["stereo_fps"] = run.frames.size() / run.wall_s;
+  g_stage_run = std::move(run);
+}
+
+// Mean, 95th percentile (nearest rank) and maximum of `v`, in the units given.
+struct Spread {
+  double mean = 0, p95 = 0, max = 0;
+};
+Spread spread(std::vector<double> v) {
+  Spread r;
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= v.size();
+  std::sort(v.begin(), v.end());
+  constexpr double kQuantile = 0.95;
+  r.p95 = v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(kQuantile * v.size())) - 1)];
+  r.max = v.back();
+  return r;
+}
+
+// What kind of frame a record is: a model-creation attempt, a wide re-acquisition search,
+// ordinary tracking, or neither (no model and no face).
+const char* frame_kind(const StageTimes& t) {
+  if (t[PipelineStage::kInitialise] > 0) return "initialise";
+  if (t.total_ncc_jobs() == 0) return "no_search";
+  return t.reacquire ? "reacquire" : "tracking";
+}
+
+// One row per frame: the stage times in ms, then the counts (for finding a slow frame's cause).
+void write_stage_csv(const std::string& path) {
+  std::string csv = "frame,kind";
+  for (int k = 0; k < kPipelineStages; ++k)
+    csv += std::string(",") + pipeline_stage_name(static_cast<PipelineStage>(k)) + "_ms";
+  csv += ",ncc_jobs,ncc_candidates_face,ransac_iterations_right,ransac_iterations_left\n";
+  char buf[64];
+  for (size_t i = 0; i < g_stage_run.frames.size(); ++i) {
+    const StageTimes& t = g_stage_run.frames[i];
+    csv += std::to_string(i) + "," + frame_kind(t);
+    for (double us : t.us) {
+      std::snprintf(buf, sizeof buf, ",%.3f", us / 1000.0);
+      csv += buf;
+    }
+    csv += "," + std::to_string(t.total_ncc_jobs()) + "," +
+           std::to_string(t.ncc_candidates[0][0] + t.ncc_candidates[0][1]) + "," +
+           std::to_string(t.ransac_iterations[0]) + "," + std::to_string(t.ransac_iterations[1]) +
+           "\n";
+  }
+  if (Status s = write_file_atomic(path, csv); !s.ok())
+    std::fprintf(stderr, "bench_pipeline: %s\n", s.message().c_str());
+}
+
+// Prints the table and writes it as "cpu_1_session_stage_costs".
+void write_stage_costs(json::JsonWriter& w) {
+  w.key("cpu_1_session_stage_costs");
+  const StageRun& run = g_stage_run;
+  if (!run.ok) {
+    w.null();
+    return;
+  }
+  const double n = static_cast<double>(run.frames.size());
+  // Decoding runs ahead of tracking on the other core (frames in flight, docs/graph.md): it
+  // is not on the frame path, whose stages run one after the other for each frame. Shares
+  // are of the frame path.
+  constexpr int kDecode = static_cast<int>(PipelineStage::kDecode);
+  std::array<Spread, kPipelineStages> st;
+  double path_mean = 0;
+  for (int k = 0; k < kPipelineStages; ++k) {
+    std::vector<double> v;
+    for (const StageTimes& t : run.frames) v.push_back(t.us[k] / 1000.0);
+    st[k] = spread(std::move(v));
+    if (k != kDecode) path_mean += st[k].mean;
+  }
+  std::vector<double> totals;
+  for (const StageTimes& t : run.frames) totals.push_back((t.total_us() - t.us[kDecode]) / 1000.0);
+  const Spread total = spread(totals);
+  const double total_mean = path_mean;
+
+  std::printf("\nCost per stage (one session, CPU, %d frames, %.2f stereo fps end to end, "
+              "%.1f ms wall per frame):\n",
+              static_cast<int>(n), n / run.wall_s, 1000 * run.wall_s / n);
+  std::printf("| stage | mean ms/frame | share of the frame path | p95 ms | max ms |\n"
+              "|---|---|---|---|---|\n");
+  for (int k = 0; k < kPipelineStages; ++k) {
+    char share[32] = "(ahead, other core)";
+    if (k != kDecode) std::snprintf(share, sizeof share, "%.1f %%", 100 * st[k].mean / total_mean);
+    std::printf("| %s | %.2f | %s | %.2f | %.1f |\n",
+                pipeline_stage_name(static_cast<PipelineStage>(k)), st[k].mean, share, st[k].p95,
+                st[k].max);
+  }
+  std::printf("| **frame path** | %.2f | 100 %% | %.2f | %.1f |\n", total.mean, total.p95,
+              total.max);
+
+  // Counts per frame, over the frames that searched (NCC jobs in the request).
+  struct Count {
+    const char* name;
+    std::vector<double> v;
+  };
+  std::vector<Count> counts = {{"ncc_jobs_face_right", {}},     {"ncc_jobs_face_left", {}},
+                               {"ncc_jobs_eye_right", {}},      {"ncc_jobs_eye_left", {}},
+                               {"ncc_candidates_face_right", {}}, {"ncc_candidates_face_left", {}},
+                               {"ncc_candidates_eye_right", {}},  {"ncc_candidates_eye_left", {}},
+                               {"peaks_examined", {}},          {"features_tracked_right", {}},
+                               {"features_tracked_left", {}},   {"ransac_iterations_right", {}},
+                               {"ransac_iterations_left", {}}};
+  int searched = 0;
+  for (const StageTimes& t : run.frames) {
+    if (t.total_ncc_jobs() == 0) continue;
+    ++searched;
+    const double v[] = {double(t.ncc_jobs[0][0]),       double(t.ncc_jobs[0][1]),
+                        double(t.ncc_jobs[1][0]),       double(t.ncc_jobs[1][1]),
+                        double(t.ncc_candidates[0][0]), double(t.ncc_candidates[0][1]),
+                        double(t.ncc_candidates[1][0]), double(t.ncc_candidates[1][1]),
+                        double(t.peaks_examined),       double(t.features_tracked[0]),
+                        double(t.features_tracked[1]),  double(t.ransac_iterations[0]),
+                        double(t.ransac_iterations[1])};
+    for (size_t i = 0; i < counts.size(); ++i) counts[i].v.push_back(v[i]);
+  }
+  std::printf("\nCounts per frame over the %d frames with NCC jobs:\n"
+              "| count | mean | p95 | max |\n|---|---|---|---|\n", searched);
+  std::vector<Spread> cs;
+  for (const Count& c : counts) {
+    cs.push_back(spread(c.v));
+    std::printf("| %s | %.0f | %.0f | %.0f |\n", c.name, cs.back().mean, cs.back().p95,
+                cs.back().max);
+  }
+
+  // By kind of frame: a re-acquisition search costs several tracking frames.
+  std::map<std::string, std::vector<double>> by_kind;
+  for (const StageTimes& t : run.frames)
+    by_kind[frame_kind(t)].push_back((t.total_us() - t.us[kDecode]) / 1000.0);
+  std::printf("\nFrame path by kind of frame:\n"
+              "| frame kind | frames | mean ms | max ms |\n|---|---|---|---|\n");
+  for (const auto& [kind, v] : by_kind) {
+    const Spread sp = spread(v);
+    std::printf("| %s | %zu | %.1f | %.1f |\n", kind.c_str(), v.size(), sp.mean, sp.max);
+  }
+
+  w.begin_object();
+  w.key("device").value("cpu");
+  w.key("frames").value(static_cast<int>(n));
+  w.key("wall_s").value(run.wall_s);
+  w.key("stereo_fps").value(n / run.wall_s);
+  w.key("note").value(
+      "per-frame wall time of each stage on the thread that ran it; decode runs ahead on the "
+      "other core (frames in flight) and is not on the frame path; shares are of the frame "
+      "path (every stage but decode)");
+  w.key("stages_ms_per_frame").begin_object();
+  for (int k = 0; k < kPipelineStages; ++k) {
+    w.key(pipeline_stage_name(static_cast<PipelineStage>(k))).begin_object();
+    w.key("mean").value(st[k].mean);
+    if (k != kDecode) w.key("share").value(total_mean > 0 ? st[k].mean / total_mean : 0);
+    w.key("p95").value(st[k].p95).key("max").value(st[k].max).end_object();
+  }
+  w.key("frame_path").begin_object().key("mean").value(total.mean).key("p95").value(total.p95);
+  w.key("max").value(total.max).end_object();
+  w.end_object();
+  w.key("counts_per_search_frame").begin_object();
+  w.key("frames").value(searched);
+  for (size_t i = 0; i < counts.size(); ++i) {
+    w.key(counts[i].name).begin_object().key("mean").value(cs[i].mean).key("p95").value(cs[i].p95);
+    w.key("max").value(cs[i].max).end_object();
+  }
+  w.end_object();
+  w.key("frame_kinds").begin_object();
+  for (const auto& [kind, v] : by_kind) {
+    const Spread sp = spread(v);
+    w.key(kind).begin_object().key("frames").value(static_cast<int>(v.size()));
+    w.key("mean_ms").value(sp.mean).key("max_ms").value(sp.max).end_object();
+  }
+  w.end_object();
+  w.end_object();
+}
+
 }  // namespace
 }  // namespace gazeflow
 
@@ -418,6 +684,8 @@ int main(int argc, char** argv) {
           ("pipeline/" + std::string(backend_name(b)) + "/sessions:" + std::to_string(n)).c_str(),
           bench_pipeline, b, n, true)
           ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RegisterBenchmark("pipeline/cpu/sessions:1/stage_costs", bench_stage_costs)
+      ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   benchmark::RegisterBenchmark("pipeline/cpu/sessions:1/ba:off", bench_pipeline, Backend::kCpu, 1,
                                false)
       ->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
@@ -449,10 +717,13 @@ int main(int argc, char** argv) {
   w.key("batch4_vs_1_aggregate_ratio_cpu").value(ratio("cpu_4", "cpu_1"));
   w.key("batch4_vs_1_aggregate_ratio_vulkan").value(ratio("vulkan_4", "vulkan_1"));
   w.key("vulkan_vs_cpu_1_session").value(ratio("vulkan_1", "cpu_1"));
+  write_stage_costs(w);
+  if (const char* csv = std::getenv("GAZEFLOW_BENCH_STAGE_CSV"); csv && *csv && g_stage_run.ok)
+    write_stage_csv(csv);
   w.end_object();
   std::printf("%s\n", w.str().c_str());
   const char* out = std::getenv("GAZEFLOW_BENCH_JSON");
-  if (out && *out && !g_results.empty()) {
+  if (out && *out && (!g_results.empty() || g_stage_run.ok)) {
     if (Status s = write_file_atomic(out, w.str()); !s.ok())
       std::fprintf(stderr, "bench_pipeline: %s\n", s.message().c_str());
     else

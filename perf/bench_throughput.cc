@@ -1,4 +1,5 @@
-// Throughput of many sessions through the real session graph (issue 10): N concurrent
+// Throughput of many sessions through the real session graph (docs/graph.md "Many
+// sessions"): N concurrent
 // sessions of the same simulator frames, rendered once and held in memory, so that the
 // kernel path and the tracking stages are measured rather than the disk or the PNG decoder.
 // Each session has its own FaceTracker (`gazeflow run` defaults, gaze on) and all share one

@@ -53,3 +53,8 @@ if(GAZEFLOW_BUILD_PYTHON)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GAZEFLOW_BINARY=$<TARGET_FILE:gazeflow>;PYTHONDONTWRITEBYTECODE=1")
   add_dependencies(tests_host_run _gazeflow)
 endif()
+
+# The repository stands alone: README.md and docs/ refer to nothing outside it, and source
+# comments cite docs/ or the thesis, not issue numbers (scripts/check-standalone).
+add_test(NAME repo.standalone COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-standalone
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

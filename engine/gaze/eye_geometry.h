@@ -39,7 +39,7 @@ inline cv::Vec3d eyeball_centre(const cv::Vec3d& pupil_model, const cv::Vec3d& v
   return pupil_model - radius_mm * v0_model;
 }
 
-// Eye yaw/pitch (degrees, FORMATS.md convention applied to the eye) of a head-frame
+// Eye yaw/pitch (degrees, docs/formats.md convention applied to the eye) of a head-frame
 // direction measured from the rest direction V0 (model frame, in its x-z plane).
 void eye_angles_from_rest(const cv::Vec3d& dir_model, const cv::Vec3d& v0_model,
                           double* eye_yaw_deg, double* eye_pitch_deg);

@@ -70,7 +70,7 @@ Status EyeStage::init(const StereoFrame& frame, FaceModel* model, NccKernel& ncc
   eye_[0] = eye_[1] = Eye{};
   has_last_ = false;
   ocular_.reset();
-  // The eyes' rest direction is the face normal of rotation 0 (FORMATS.md: the creation pose
+  // The eyes' rest direction is the face normal of rotation 0 (docs/formats.md: the creation pose
   // faces along -z of the right camera), so eye angles follow the head angles' convention.
   // (The model's V0 points at the rig's midpoint, 8 deg off for a 200 mm baseline.)
   v0_ = cv::Vec3d(0, 0, -1);

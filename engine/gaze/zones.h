@@ -8,7 +8,7 @@
 
 namespace gazeflow {
 
-// One key fixation area (FORMATS.md zones.yml), right camera frame.
+// One key fixation area (docs/formats.md zones.yml), right camera frame.
 struct Zone {
   std::string name;
   cv::Vec3d center{0, 0, 0};  // mm
@@ -21,7 +21,7 @@ struct GazeRay {
 };
 
 // Eye-in-head direction for eye yaw/pitch (degrees), head frame: Ry(yaw)·Rx(pitch)·(0,0,-1),
-// the FORMATS.md convention applied to the eye (zero = looking along the face normal, -z).
+// the docs/formats.md convention applied to the eye (zero = looking along the face normal, -z).
 cv::Vec3d eye_direction_in_head(double eye_yaw_deg, double eye_pitch_deg);
 // Inverse of eye_direction_in_head for a unit (or any non-zero) head-frame direction.
 void eye_angles_from_direction(const cv::Vec3d& dir_in_head, double* eye_yaw_deg,

@@ -1,4 +1,4 @@
-// Yaw/pitch/roll <-> matrix, FORMATS.md convention.
+// Yaw/pitch/roll <-> matrix, docs/formats.md convention.
 #include "engine/geometry/rotation.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The FORMATS.md angle convention: R = Ry(yaw) * Rx(pitch) * Rz(roll), degrees,
+// The docs/formats.md angle convention: R = Ry(yaw) * Rx(pitch) * Rz(roll), degrees,
 // right-handed matrices in the right camera frame.
 #pragma once
 #include <opencv2/core.hpp>

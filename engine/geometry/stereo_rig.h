@@ -1,4 +1,4 @@
-// The calibrated stereo rig (FORMATS.md rig.yml): the right camera is the reference frame,
+// The calibrated stereo rig (docs/formats.md rig.yml): the right camera is the reference frame,
 // X_left = R * X_right + T (mm).
 #pragma once
 #include <opencv2/core.hpp>

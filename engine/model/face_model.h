@@ -101,7 +101,7 @@ struct FaceModel {
   Pose initial_pose() const { return {cv::Matx33d::eye(), centre_in_cam}; }
 
   // Azimuth of a model-frame point around the vertical axis through the model origin,
-  // measured from V0; positive in the sense of positive yaw (Ry(yaw) of FORMATS.md), so a
+  // measured from V0; positive in the sense of positive yaw (Ry(yaw) of docs/formats.md), so a
   // feature at azimuth a faces V0 again when the head yaw is a.
   double azimuth_deg(const cv::Vec3d& X_model) const;
   // azimuth +- occlusion_half_range_deg.

@@ -1,7 +1,8 @@
 // Where to search for a model lost for long when the face detector sees a face again: the
 // model at one of its views, placed where the two detections put the face. Searching the
 // old model there before building a new one keeps the rotation reference across losses the
-// view cycle of reacquisition.h cannot come back from (issue 9, soak).
+// view cycle of reacquisition.h cannot come back from (docs/pipeline.md "Keeping the rotation
+// reference across long losses", docs/soak.md).
 #pragma once
 #include <optional>
 #include <vector>

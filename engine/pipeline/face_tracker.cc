@@ -121,6 +121,31 @@ std::optional<Pose> FaceTracker::old_model_seed(const StereoFrame& frame, bool* 
                               *p);
 }
 
+namespace {
+
+// Job counts by kind and camera: the face's jobs come first in `jobs`, the eyes' after them.
+void count_jobs(const TrackRequest& req, StageTimes* t) {
+  for (size_t i = 0; i < req.jobs.size(); ++i) {
+    const int kind = static_cast<int>(i < req.slots.size() ? NccJobKind::kFace : NccJobKind::kEye);
+    ++t->ncc_jobs[kind][req.jobs[i].image];
+  }
+}
+
+// Candidates evaluated per kind and camera (the windows as the kernel clipped them), and what
+// the correspondence step looked at.
+void count_results(const TrackRequest& req, std::span<const NccResult> results,
+                   const TrackedFeatures& tracked, StageTimes* t) {
+  for (size_t i = 0; i < results.size() && i < req.jobs.size(); ++i) {
+    if (!results[i].valid) continue;
+    const int kind = static_cast<int>(i < req.slots.size() ? NccJobKind::kFace : NccJobKind::kEye);
+    t->ncc_candidates[kind][req.jobs[i].image] += results[i].window.area();
+  }
+  t->peaks_examined = static_cast<int>(std::min(req.slots.size(), results.size()));
+  for (int c = 0; c < 2; ++c) t->features_tracked[c] = static_cast<int>(tracked.feature_ids[c].size());
+}
+
+}  // namespace
+
 Status FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, TrackRequest* req) {
   const YawPitchRoll ypr = ypr_from_rotation(pose.R);
   const cv::Rect image(0, 0, rig_.image_width, rig_.image_height);
@@ -147,6 +172,9 @@ Status FaceTracker::add_jobs(const Pose& pose, int radius, NccKernel& kernel, Tr
 
 Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRequest* req) {
   *req = TrackRequest{};
+  // A few clock reads per stage and frame (docs/pipeline.md, "Cost per stage"); no decision
+  // below reads them.
+  StageClock clock(&req->times);
   // No model yet, or re-acquisition has failed for long: try to build a (new) model. The old
   // one keeps being searched for until a new one exists, so a driver who looks ahead again
   // is found with the old rotation reference: first where the detector sees the face, and
@@ -154,7 +182,10 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
   std::optional<Pose> seed;
   if (state_.wants_model()) {
     bool face_seen = true;
-    if (state_.has_model()) seed = old_model_seed(frame, &face_seen);
+    if (state_.has_model()) {
+      seed = old_model_seed(frame, &face_seen);
+      clock.mark(PipelineStage::kDetect);
+    }
     if (!seed && face_seen) {
       FrameResult r;
       r.frame = frame.index;
@@ -162,6 +193,7 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
       r.state = state_.state();
       bool built;
       if (Status s = try_initialise(frame, kernel, &built); !s.ok()) return s;
+      clock.mark(PipelineStage::kInitialise);
       if (built) {
         const Pose p = model_.initial_pose();
         r.success = true;
@@ -181,6 +213,7 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
   // §5.4.2: a bundle adjustment due at this frame corrects the model before it is used.
   bool applied;
   if (Status s = ba_->apply_due(frame.index, &model_, &applied); !s.ok()) return s;
+  clock.mark(PipelineStage::kBaApply);
   req->reacquire = state_.state() == TrackerState::kLost ||
                    state_.state() == TrackerState::kReacquiring;
   req->seeded = seed.has_value();
@@ -190,10 +223,15 @@ Status FaceTracker::prepare(const StereoFrame& frame, NccKernel& kernel, TrackRe
                                                   state_.state() == TrackerState::kLost,
                                                   options_.reacquisition)
                        : predictor_.predict(frame.index);
+  clock.mark(PipelineStage::kPrediction);
   const int radius =
       options_.search_radius_px * (req->reacquire ? options_.reacquire_radius_factor : 1);
   if (Status s = add_jobs(req->predicted, radius, kernel, req); !s.ok()) return s;
+  clock.mark(PipelineStage::kWarp);
   if (eyes_) eyes_->add_jobs(req->predicted, radius, &req->jobs, &req->eye_slots);
+  clock.mark(PipelineStage::kGaze);
+  count_jobs(*req, &req->times);
+  req->times.reacquire = req->reacquire;
   return Status::Ok();
 }
 
@@ -208,18 +246,20 @@ Status FaceTracker::remove_feature(int id, NccKernel& kernel) {
 }
 
 Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
-                                 const StereoPoseResult& pose) {
+                                 const StereoPoseResult& pose, StageClock* clock) {
   health_.update(model_, diagnostics_.tracked, pose.right_from_model);
   usage_.record(frame.index, diagnostics_.used, pose);
   for (int id : health_.to_drop()) {
     if (Status s = remove_feature(id, kernel); !s.ok()) return s;
     ++dropped_;
   }
+  clock->mark(PipelineStage::kHealth);
   std::vector<int> grown;
   reregisterer_.update(frame, pose.right_from_model, predictor_.predict(frame.index + 1),
                        pose.confidence, &model_, &grown);
   for (int id : grown)
     if (Status s = bank_.sync(*model_.find_feature(id), kernel); !s.ok()) return s;
+  clock->mark(PipelineStage::kReregister);
   // §5.4.1: too few features left in a camera -> new ones on the exposed side.
   const int inliers[2] = {pose.used_right ? pose.right.num_inliers : 0,
                           pose.used_left ? pose.left.num_inliers : 0};
@@ -232,8 +272,10 @@ Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
     for (int id : diagnostics_.extension.new_ids)
       if (Status s = bank_.sync(*model_.find_feature(id), kernel); !s.ok()) return s;
   }
+  clock->mark(PipelineStage::kExtension);
   ba_->after_frame(frame.index, diagnostics_.used, pose,
                    diagnostics_.extended ? diagnostics_.extension.keyframe : -1, &model_);
+  clock->mark(PipelineStage::kBaSchedule);
   // The model's bound: the extension features most crowded by others leave (after
   // BA took this frame's observations, so that none of a removed feature stays behind).
   if (diagnostics_.extended) {
@@ -243,6 +285,7 @@ Status FaceTracker::update_model(const StereoFrame& frame, NccKernel& kernel,
     for (int id : out)
       if (Status s = remove_feature(id, kernel); !s.ok()) return s;
     evicted_ += static_cast<int>(out.size());
+    clock->mark(PipelineStage::kExtension);
   }
   return Status::Ok();
 }
@@ -273,9 +316,12 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
   if (req.has_ready) {
     frames_with_pose_ += req.ready.success;
     *result = req.ready;
+    result->times = req.times;
     return Status::Ok();
   }
   FrameResult out;
+  out.times = req.times;
+  StageClock clock(&out.times);
   out.frame = frame.index;
   out.time_s = frame.time_s;
   diagnostics_ = FrameDiagnostics{};
@@ -287,11 +333,15 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
   diagnostics_.used = select_tracked_features(
       diagnostics_.tracked, [this](int id) { return !health_.demoted(id); });
   const TrackedFeatures& used = diagnostics_.used;
+  count_results(req, results, diagnostics_.tracked, &out.times);
+  clock.mark(PipelineStage::kPeaks);
   double weights[2] = {1, 1};
   if (options_.view_weight_scale_deg > 0) camera_weights(used, req.predicted, weights);
   diagnostics_.pose = estimate_stereo_pose(rig_, used.camera[0], used.camera[1], options_.pose,
                                            rng_, &req.predicted, weights);
   const StereoPoseResult& pose = diagnostics_.pose;
+  out.times.ransac_iterations = {pose.right.ransac_iterations, pose.left.ransac_iterations};
+  clock.mark(PipelineStage::kPose);
   const bool plausible =
       pose.success && rotation_angle_deg(pose.right_from_model.R, req.predicted.R) <=
                           options_.max_rotation_jump_deg;
@@ -307,12 +357,14 @@ Status FaceTracker::finish(const StereoFrame& frame, NccKernel& kernel, const Tr
     seeded_failures_ = 0;
     predictor_.add(frame.index, pose.right_from_model);
     ++frames_with_pose_;
-    if (Status s = update_model(frame, kernel, pose); !s.ok()) return s;
+    clock.skip();  // the state and prediction bookkeeping above: no stage of its own
+    if (Status s = update_model(frame, kernel, pose, &clock); !s.ok()) return s;
     if (eyes_)
       if (Status s = eyes_->measure(frame, pose.right_from_model, req.eye_slots,
                                     results.subspan(req.slots.size()), *projections_, &out.gaze);
           !s.ok())
         return s;
+    clock.mark(PipelineStage::kGaze);
   } else {
     state_.pose_missed();
     if (req.seeded) ++seeded_failures_;

@@ -56,6 +56,9 @@ struct TrackRequest {
   Pose predicted;                // the pose the windows were placed with (seeds LM)
   FrameResult ready;             // set when no kernel work is needed (searching, init frame)
   bool has_ready = false;
+  // prepare's stage times and job counts; whoever runs the kernel adds kDecode and kNcc
+  // before finish, which completes them into FrameResult::times.
+  StageTimes times;
 };
 
 struct TrackerStats {
@@ -124,7 +127,9 @@ class FaceTracker {
   // §5.3 per-camera trust from how well each camera's textures match its view.
   void camera_weights(const TrackedFeatures& used, const Pose& pose, double w[2]) const;
   // After a tracked pose: re-registering, model extension and their atlas uploads.
-  Status update_model(const StereoFrame& frame, NccKernel& kernel, const StereoPoseResult& pose);
+  // `clock` charges its parts to their stages (StageTimes).
+  Status update_model(const StereoFrame& frame, NccKernel& kernel, const StereoPoseResult& pose,
+                      StageClock* clock);
   // Removes a feature from the model, the atlas and every per-feature record.
   Status remove_feature(int id, NccKernel& kernel);
 

@@ -4,6 +4,7 @@
 
 #include "engine/gaze/gaze_result.h"
 #include "engine/geometry/rotation.h"
+#include "engine/pipeline/stage_times.h"
 
 namespace gazeflow {
 
@@ -30,6 +31,7 @@ struct FrameResult {
   TrackerState state = TrackerState::kInitialising;
   bool model_created = false;           // this frame built a (new) model
   GazeResult gaze;                      // chapter 6 (source kNone without a pose)
+  StageTimes times;                     // what each stage cost (diagnostics, never an output)
 };
 
 }  // namespace gazeflow

@@ -1,9 +1,9 @@
-// Per-feature residual history (issue 7, "faces that move"): a feature whose tracked position
-// keeps disagreeing with the pose the others give — an eye that follows the gaze, a mouth
+// Per-feature residual history (docs/pipeline.md "Faces that move"): a feature whose tracked
+// position keeps disagreeing with the pose the others give — an eye that follows the gaze, a mouth
 // that talks, a brow that rises, a track that locked onto the wrong thing — is demoted: still
-// tracked (so it can prove itself again), but kept out of the pose and of bundle adjustment.
-// One frame's RANSAC verdict is not enough; the history decides. Long-demoted features are
-// dropped from the model.
+// tracked (so it can prove itself again), but kept out of the pose and of bundle adjustment. One
+// frame's RANSAC verdict is not enough; the history decides. Long-demoted features are dropped from
+// the model.
 #pragma once
 #include <vector>
 

@@ -1,7 +1,7 @@
-// Where to search for a lost head (§1.5, issue 7 "recovery"): hypotheses of the pose, taken
-// in a fixed cycle by lost-frame count so that offline results never depend on timing. The
-// model is searched at every view it has textures for (its keyframes), nearest to where
-// the head was lost first, so the rotation reference survives any loss it can come back from.
+// Where to search for a lost head (§1.5, docs/pipeline.md "Loss and recovery"): hypotheses of the
+// pose, taken in a fixed cycle by lost-frame count so that offline results never depend on timing.
+// The model is searched at every view it has textures for (its keyframes), nearest to where the
+// head was lost first, so the rotation reference survives any loss it can come back from.
 #pragma once
 #include <vector>
 

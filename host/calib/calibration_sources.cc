@@ -15,7 +15,7 @@
 namespace gazeflow {
 namespace {
 
-// Sessions are FFmpeg-readable (FORMATS.md); asking FFmpeg directly also spares the user
+// Sessions are FFmpeg-readable (docs/formats.md); asking FFmpeg directly also spares the user
 // the other backends' messages about a file they cannot read. Any backend is tried only
 // when this OpenCV has no FFmpeg.
 bool open_video(const std::string& path, cv::VideoCapture* cap) {

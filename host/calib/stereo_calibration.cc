@@ -74,7 +74,7 @@ Status calibrate_stereo(const BoardObservations& obs, const StereoCalibrationOpt
   try {
     r.rms_right_px = cv::calibrateCamera(object, obs.right(), size, K_r, D_r, rv, tv);
     r.rms_left_px = cv::calibrateCamera(object, obs.left(), size, K_l, D_l, rv, tv);
-    // The right camera first, so that X_left = R X_right + T (FORMATS.md rig.yml).
+    // The right camera first, so that X_left = R X_right + T (docs/formats.md rig.yml).
     cv::Mat R, T, E, F, per_view;
     r.rms_px = cv::stereoCalibrate(
         object, obs.right(), obs.left(), K_r, D_r, K_l, D_l, size, R, T, E, F, per_view,

@@ -1,6 +1,6 @@
 // `gazeflow calibrate`: stereo rig calibration from chessboard pairs (docs/calibration.md).
 // Per-camera cv::calibrateCamera gives initial intrinsics, then cv::stereoCalibrate with the
-// RIGHT camera first refines everything and gives X_left = R * X_right + T (FORMATS.md).
+// RIGHT camera first refines everything and gives X_left = R * X_right + T (docs/formats.md).
 #pragma once
 #include <string>
 #include <vector>

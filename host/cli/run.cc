@@ -16,7 +16,7 @@ const char* const kUsage =
     "usage: gazeflow run SESSION -o OUT [options]\n"
     "\n"
     "Tracks the head pose through a session directory (rig.yml + left/right frames or\n"
-    "videos, see FORMATS.md). Writes OUT/poses.csv one row per frame as frames complete and\n"
+    "videos, see docs/formats.md). Writes OUT/poses.csv one row per frame as frames complete and\n"
     "OUT/summary.json at the end (init_frame, frame counts, tracker statistics, backend,\n"
     "timings). With the gaze stage (default) also OUT/events.csv, the distraction events\n"
     "as they complete, and the keys statistics and gaze in summary.json (docs/formats.md).\n"

@@ -60,8 +60,9 @@ struct LossEval {
   double recover_mean_s = std::nan(""), recover_max_s = std::nan("");
 };
 
-// Drift (issue 7): after the widest excursion of the session, how far the pose is from the
-// truth once the head is frontal again (true relative rotation below frontal_deg).
+// Drift (docs/evaluation.md "Robustness", return_to_frontal): after the widest excursion of the
+// session, how far the pose is from the truth once the head is frontal again (true relative
+// rotation below frontal_deg).
 struct FrontalReturnEval {
   double excursion_deg = std::nan("");  // the widest true relative rotation after init
   int frames = 0;                       // frontal frames after it, with a pose

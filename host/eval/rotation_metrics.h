@@ -14,7 +14,7 @@ namespace gazeflow {
 // Absolute head rotation of a truth row (head frame -> right camera).
 cv::Matx33d truth_rotation(const TruthRow& r);
 // R_gt_rel(t) = R_gt(t) * R_gt(init)^T: the rotation since model creation, which is what
-// poses.csv reports (FORMATS.md).
+// poses.csv reports (docs/formats.md).
 cv::Matx33d relative_rotation(const cv::Matx33d& R_t, const cv::Matx33d& R_init);
 
 // Empty Table 7.1 rows (bins and thesis values with BA) for each angle.

@@ -1,4 +1,4 @@
-// Minimal CSV support for the FORMATS.md tables: split a line, format numbers compactly.
+// Minimal CSV support for the docs/formats.md tables: split a line, format numbers compactly.
 #pragma once
 #include <optional>
 #include <string>

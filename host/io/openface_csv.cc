@@ -1,4 +1,4 @@
-// FORMATS.md pose rows -> OpenFace 2.x CSV rows.
+// poses.csv rows (docs/formats.md) -> OpenFace 2.x CSV rows.
 #include "host/io/openface_csv.h"
 
 #include <algorithm>

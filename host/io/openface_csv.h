@@ -14,7 +14,7 @@ namespace gazeflow {
 extern const char* const kOpenFaceHeader;
 
 // OpenFace's pose_R (radians, R = Rx(pose_Rx) * Ry(pose_Ry) * Rz(pose_Rz)) of a rotation
-// given in FORMATS.md's convention (degrees, R = Ry(yaw) * Rx(pitch) * Rz(roll)); both are
+// given in docs/formats.md's convention (degrees, R = Ry(yaw) * Rx(pitch) * Rz(roll)); both are
 // rotations of the head frame into the camera frame (x right, y down, z forward).
 void openface_rotation(double yaw_deg, double pitch_deg, double roll_deg, double r_xyz[3]);
 

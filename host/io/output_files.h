@@ -1,4 +1,5 @@
-// The file names of a session's output directory (FORMATS.md "Outputs", docs/guarantees.md).
+// The file names of a session's output directory (docs/formats.md "Outputs of a session",
+// docs/guarantees.md).
 #pragma once
 
 namespace gazeflow::output_files {

@@ -1,4 +1,4 @@
-// poses.csv (FORMATS.md): one row per frame, written and flushed as frames complete.
+// poses.csv (docs/formats.md): one row per frame, written and flushed as frames complete.
 #pragma once
 #include <cmath>
 #include <istream>
@@ -26,13 +26,13 @@ struct PoseRow {
   double gaze_d[3] = {kNoValue, kNoValue, kNoValue};
   double eye_open_right = kNoValue, eye_open_left = kNoValue;
   std::string zone;
-  // Columns added after FORMATS.md's (docs/formats.md): where the gaze came from (eyes,
-  // held, head, empty) and the estimated eye-in-head angles.
+  // Columns gazeflow adds after the contract's (docs/formats.md "poses.csv"): where the gaze
+  // came from (eyes, held, head, empty) and the estimated eye-in-head angles.
   std::string gaze_source;
   double eye_yaw_deg = kNoValue, eye_pitch_deg = kNoValue;
 };
 
-// FORMATS.md's columns; readers accept files that end there.
+// The contract's 22 columns (docs/formats.md); readers accept files that end there.
 extern const char* const kPosesHeader;
 // The columns gazeflow appends after them.
 extern const char* const kPosesExtraHeader;

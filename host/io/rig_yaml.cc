@@ -1,4 +1,4 @@
-// Reads and writes rig.yml; every key of FORMATS.md is required on read.
+// Reads and writes rig.yml; every key of docs/formats.md "rig.yml" is required on read.
 #include "host/io/rig_yaml.h"
 
 #include <cmath>

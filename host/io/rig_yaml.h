@@ -1,4 +1,4 @@
-// rig.yml (FORMATS.md) <-> StereoRig, via cv::FileStorage. Errors name the file and key.
+// rig.yml (docs/formats.md) <-> StereoRig, via cv::FileStorage. Errors name the file and key.
 #pragma once
 #include <string>
 

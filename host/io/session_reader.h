@@ -1,4 +1,4 @@
-// Reads a FORMATS.md session directory: rig.yml plus left/right frames, either as numbered
+// Reads a session directory (docs/formats.md): rig.yml plus left/right frames, either as numbered
 // PNG folders or as two cv::VideoCapture-readable videos. Frames come out grey, in order;
 // a folder frame's number is the one in its file name (000031.png is frame 31).
 #pragma once

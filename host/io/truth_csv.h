@@ -1,4 +1,4 @@
-// truth.csv (FORMATS.md), written by the simulator and read by the evaluator.
+// truth.csv (docs/formats.md), written by the simulator and read by the evaluator.
 #pragma once
 #include <istream>
 #include <string>

@@ -1,4 +1,4 @@
-// zones.yml (FORMATS.md) <-> fixation zones, and the default truck-cabin layout (§6.1.6,
+// zones.yml (docs/formats.md) <-> fixation zones, and the default truck-cabin layout (§6.1.6,
 // §7.5.1) used when a session has no zones.yml.
 #pragma once
 #include <string>

@@ -1,4 +1,4 @@
-// FrameResult (pipeline) -> PoseRow (poses.csv, FORMATS.md + docs/formats.md): pose and eye
+// FrameResult (pipeline) -> PoseRow (poses.csv, docs/formats.md): pose and eye
 // columns only when the frame has a pose, gaze and zone columns only when it also has a gaze.
 #pragma once
 #include "engine/pipeline/frame_result.h"

@@ -1,4 +1,4 @@
-// summary.json of a processed session (FORMATS.md "Outputs"): init_frame, frame counts,
+// summary.json of a processed session (docs/formats.md "summary.json"): init_frame, frame counts,
 // tracker statistics, backend and timings; with the gaze stage also the distraction
 // statistics and the gaze counters (docs/formats.md).
 #pragma once

@@ -1,4 +1,5 @@
-// The two NCC workloads of issue 2, shared by perf/bench_kernels and `gazeflow demo`:
+// The two NCC workloads (docs/architecture.md "Tests and benchmarks"; thesis §4.1.2, §5.1),
+// shared by perf/bench_kernels and `gazeflow demo`:
 // tracking (40 features x 2 cameras x 2 textures, 21/41/61, 33x33 windows) and stereo
 // (150 features, 7-px band over 256 px of disparity, 25/61/91), on 1392x1040 frames.
 #pragma once

@@ -3,7 +3,7 @@
 // star-shaped (theta, phi) triangle mesh; plus its albedo atlas baked from the face photo
 // (frontal projection) blended into procedural skin and hair; and the expression rig that
 // deforms the mesh (expression.h). Head frame: origin at the head centre, x right (camera
-// view), y down, the face looking towards -z (FORMATS.md).
+// view), y down, the face looking towards -z (docs/formats.md).
 #pragma once
 #include <memory>
 #include <string>

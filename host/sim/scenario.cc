@@ -162,7 +162,7 @@ void Scenario::build_sweeps(const std::string& name, double seconds, std::mt1993
       yaw_.move(at(t0 + 5.9), 1.8 * k, 0);
     }
   } else if (name == "pitch_wide") {
-    // Positive pitch looks down (FORMATS.md: R = Ry Rx Rz, y down), as in pitch_roll.
+    // Positive pitch looks down (docs/formats.md: R = Ry Rx Rz, y down), as in pitch_roll.
     pitch_.move(at(1.2), 1.5 * k, 45);
     pitch_.move(at(3.0), 2.4 * k, -45);
     pitch_.move(at(5.7), 1.1 * k, 0);

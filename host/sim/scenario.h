@@ -1,7 +1,7 @@
 // Scenarios: seeded, smooth time lines of head pose, eye rotation, eyelids, facial
 // expressions, occluding hands and illumination. Every scenario opens with ~1 s of the
 // neutral frontal face looking at the right camera (yaw = pitch = roll = 0), when a tracker
-// builds its model (§4, FORMATS.md).
+// builds its model (§4, docs/formats.md).
 //   yaw_sweep     head yaw to +90, across to -90 and back (12 s)
 //   pitch_roll    pitch down/up +-30, then roll +-30 (12 s)
 //   driving       glances between road, mirrors, dashboard, GPS, phone and tachograph with
@@ -38,7 +38,7 @@ namespace gazeflow {
 
 // Everything that moves, at one instant.
 struct SceneState {
-  YawPitchRoll head;          // right_from_head, FORMATS.md convention
+  YawPitchRoll head;          // right_from_head, docs/formats.md convention
   cv::Vec3d head_t{0, 0, 0};  // head centre, right camera frame, mm
   double eye_yaw_deg = 0, eye_pitch_deg = 0;  // eye-in-head
   double eye_open = 1;

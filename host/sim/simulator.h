@@ -111,7 +111,7 @@ class Simulator {
   double last_occlusion_[2] = {0, 0};
 };
 
-// Renders a whole session into `dir` (FORMATS.md): rig.yml and zones.yml (atomic),
+// Renders a whole session into `dir` (docs/formats.md): rig.yml and zones.yml (atomic),
 // left/ and right/ PNG frames and truth.csv, written as the frames are rendered. `dir` must
 // be new, empty or an earlier rendering (prepare_sim_session_dir).
 // progress(frame, count) is called after each frame when set.

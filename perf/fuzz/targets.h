@@ -1,4 +1,4 @@
-// libFuzzer targets for every parser of outside input (issue 9, "Fuzzing"; docs/fuzzing.md).
+// libFuzzer targets for every parser of outside input (docs/fuzzing.md "Targets").
 //
 // One function per target turns arbitrary bytes into a call of the real parser and checks,
 // beyond "no crash", what the parser promises:

@@ -1,7 +1,8 @@
-// Full-range floors (issue 7): the whole ±90 deg yaw sweep and the ±45 deg pitch schedule are
-// tracked with the one model they started with, the wide bins stay near what they measured
-// (about 1.5x, the measured value beside each floor) and the pose comes back to frontal
-// without drift. Mixed-view re-registering, extension and BA all run as in `gazeflow run`.
+// Full-range floors (thesis Table 7.2; docs/pipeline.md "Measured"): the whole ±90 deg yaw sweep
+// and the ±45 deg pitch schedule are tracked with the one model they started with, the wide bins
+// stay near what they measured (about 1.5x, the measured value beside each floor) and the pose
+// comes back to frontal without drift. Mixed-view re-registering, extension and BA all run as in
+// `gazeflow run`.
 #include "tests/e2e/e2e_session.h"
 
 namespace gazeflow::e2e {

@@ -1,4 +1,5 @@
-// The rotation reference survives a long loss (issue 9, soak): once a loss outlasts
+// The rotation reference survives a long loss (docs/pipeline.md "Keeping the rotation
+// reference across long losses", docs/soak.md): once a loss outlasts
 // rebuild_after, the old model is first searched for where the face detector sees the face
 // again, and found there, instead of the first frontal detection building a new model (a
 // new reference) over it.

@@ -37,7 +37,7 @@ def _frame(columns, as_frame):
 
 
 def read_poses(path, as_frame=True):
-    """poses.csv (FORMATS.md columns plus docs/formats.md's) as a DataFrame, or a dict of lists."""
+    """poses.csv (the columns of docs/formats.md) as a DataFrame, or a dict of lists."""
     return _frame(_gazeflow.read_poses(os.fspath(path)), as_frame)
 
 

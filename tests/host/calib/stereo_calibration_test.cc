@@ -315,8 +315,9 @@ TEST(CalibrateCli, WritesRigAndReportsErrors) {
                 log),
             1);
   EXPECT_EQ(read_text(log), "gazeflow calibrate: " + (dir / "none*.jpg") + ": no file matches\n");
-  // Issue 9: a bad --board says what is wrong with it, --square inf is refused before OpenCV
-  // sees it (it used to end in OpenCV's assertion), and the rig already written is kept.
+  // Strict options (docs/guarantees.md "Strict input"): a bad --board says what is wrong with it,
+  // --square inf is refused before OpenCV sees it (it used to end in OpenCV's assertion), and the
+  // rig already written is kept.
   const std::string before = read_text(out);
   EXPECT_EQ(run("calibrate " + inputs + " --board 0x0 --square 25 -o " + out, log), 2);
   EXPECT_EQ(read_text(log),

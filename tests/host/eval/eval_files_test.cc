@@ -220,8 +220,8 @@ TEST(EvalFiles, MissingTruthIsAnError) {
   EXPECT_EQ(s.message(), (f.session / "truth.csv").string() + ": cannot open");
 }
 
-// Issue 9, case 1: an OUT that is not one complete run of SESSION's current input is refused
-// with a message saying what is wrong, never scored.
+// docs/guarantees.md "What readers refuse": an OUT that is not one complete run of SESSION's
+// current input is refused with a message saying what is wrong, never scored.
 TEST(EvalFiles, IncompleteOrStaleOutputIsRefused) {
   const auto files = write_session("stale", 30, 0);
   const SessionFiles& f = *files;

@@ -1,4 +1,5 @@
-// Strict numeric CSV fields (issue 9, case 5): only finite decimals are numbers.
+// Strict numeric CSV fields (docs/guarantees.md "Strict input", docs/formats.md
+// "Conventions"): only finite decimals are numbers.
 #include "host/io/csv.h"
 
 #include <gtest/gtest.h>

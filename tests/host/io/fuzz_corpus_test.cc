@@ -1,5 +1,5 @@
 // The fuzzers' corpora and every crash they found, as regression tests in the normal build
-// (issue 9, "Fuzzing"; docs/fuzzing.md): each file of perf/fuzz/corpus/<target>/ and
+// (docs/fuzzing.md "Regression test"): each file of perf/fuzz/corpus/<target>/ and
 // perf/fuzz/regressions/<target>/ goes through the same target body as in the fuzzer
 // (perf/fuzz/targets_impl.h), which must return a Status, ok or error, without breaking one of
 // the parser's promises. Each input runs in a child process with a time limit, so that a

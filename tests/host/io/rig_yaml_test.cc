@@ -1,6 +1,6 @@
-// rig.yml checks (issue 9, case 3): a NaN or zero focal length, a non-rotation R, a missing
-// baseline or non-finite distortion are errors naming rig.yml and the key, not a run that
-// ends "no face found".
+// rig.yml checks (docs/formats.md "rig.yml", docs/guarantees.md "Strict input"): a NaN or zero
+// focal length, a non-rotation R, a missing baseline or non-finite distortion are errors naming
+// rig.yml and the key, not a run that ends "no face found".
 #include "host/io/rig_yaml.h"
 
 #include <cmath>

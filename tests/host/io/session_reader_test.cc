@@ -1,4 +1,5 @@
-// Frame numbers come from the file names (issue 9, case 2): a missing frame is an error that
+// Frame numbers come from the file names (docs/formats.md "Session directory",
+// docs/guarantees.md "Strict input"): a missing frame is an error that
 // names it, never a silent renumbering of every later frame.
 #include "host/io/session_reader.h"
 

@@ -1,5 +1,6 @@
-// zones.yml checks (issue 9): names that fit a CSV column and are unique, finite centres,
-// radii in (0, 180), a non-empty list; malformed YAML is one line naming the file.
+// zones.yml checks (docs/formats.md "zones.yml", docs/guarantees.md "Strict input"): names that fit
+// a CSV column and are unique, finite centres, radii in (0, 180), a non-empty list; malformed YAML
+// is one line naming the file.
 #include "host/io/zones_yaml.h"
 
 #include <unistd.h>

@@ -1,4 +1,4 @@
-"""The Python module (issue 12, item 4): run() equals `gazeflow run`, Tracker.process over the
+"""The Python module (docs/python.md): run() equals `gazeflow run`, Tracker.process over the
 frames equals run(), evaluate() equals `gazeflow eval`, errors are gazeflow.Error, and the GIL
 is released while tracking. Run by ctest (python.gazeflow) with PYTHONPATH=build/python."""
 import json

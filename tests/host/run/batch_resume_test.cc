@@ -1,7 +1,7 @@
-// Issue 12, item 1: `gazeflow batch --manifest` is resumable. Finished sessions are skipped,
-// the others run into ROOT/.partial/NAME and appear under ROOT/NAME only once finished, a
-// kill -9 and the same command again give the uninterrupted outputs, ROOT/batch.json says
-// how each session ended (docs/guarantees.md).
+// `gazeflow batch --manifest` is resumable (docs/guarantees.md "Resumable batches"). Finished
+// sessions are skipped, the others run into ROOT/.partial/NAME and appear under ROOT/NAME only once
+// finished, a kill -9 and the same command again give the uninterrupted outputs, ROOT/batch.json
+// says how each session ended (docs/guarantees.md).
 #include <gtest/gtest.h>
 
 #include "tests/host/run/cli_fixture.h"

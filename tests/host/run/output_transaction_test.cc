@@ -1,6 +1,6 @@
-// Issue 9: `gazeflow run` / `batch` never leave a wrong result that looks fine. Killed and
-// rerun runs, SIGINT / SIGTERM, a file-size limit in the middle of poses.csv, a second run
-// into the same OUT, stale eval.json, and --allow-gaps (docs/guarantees.md).
+// `gazeflow run` / `batch` never leave a wrong result that looks fine (docs/guarantees.md). Killed
+// and rerun runs, SIGINT / SIGTERM, a file-size limit in the middle of poses.csv, a second run into
+// the same OUT, stale eval.json, and --allow-gaps (docs/guarantees.md).
 #include <gtest/gtest.h>
 
 #include <random>

@@ -81,7 +81,7 @@ TEST_F(RunCommand, GazeOffWritesNoAnalytics) {
   EXPECT_EQ(s.find("gaze"), nullptr);
 }
 
-// Issue 12, item 5: --export openface writes every poses.csv row in OpenFace's columns.
+// --export openface writes every poses.csv row in OpenFace's columns (docs/openface.md).
 TEST_F(RunCommand, ExportOpenFaceWritesEveryRowInItsColumns) {
   const fs::path out = root_ / "out_openface";
   const Result r = gazeflow("run " + session_ + " -o " + out.string() +
@@ -181,7 +181,7 @@ TEST_F(RunCommand, BatchOnVulkanMatchesRunOnVulkan) {
   EXPECT_EQ(summary(solo).find("backend")->string, "vulkan");
 }
 
-// FORMATS.md allows left.<ext> / right.<ext> videos instead of frame folders.
+// docs/formats.md allows left.<ext> / right.<ext> videos instead of frame folders.
 TEST_F(RunCommand, RunsOnAVideoSession) {
   const fs::path d = root_ / "video_session";
   fs::create_directories(d);

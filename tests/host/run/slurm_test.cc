@@ -1,7 +1,7 @@
-// Issue 12, item 2: `gazeflow slurm` against a real single-node Slurm (slurm_cluster.h): a
-// 4-task array over simulator sessions, one task cancelled (scancel) mid-session, --collect
-// naming it missing, the job submitted again finishing only that one, and the outputs equal
-// those of one `gazeflow batch`.
+// `gazeflow slurm` (docs/scaling.md "On a cluster") against a real single-node Slurm
+// (slurm_cluster.h): a 4-task array over simulator sessions, one task cancelled (scancel)
+// mid-session, --collect naming it missing, the job submitted again finishing only that one, and
+// the outputs equal those of one `gazeflow batch`.
 #include <gtest/gtest.h>
 
 #include "host/io/csv.h"

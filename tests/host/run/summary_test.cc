@@ -1,4 +1,4 @@
-// summary.json: keys FORMATS.md and the run command promise, NaN as null, error only when set.
+// summary.json: keys docs/formats.md and the run command promise, NaN as null, error only when set.
 #include "host/run/summary.h"
 
 #include <gtest/gtest.h>

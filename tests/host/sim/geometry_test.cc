@@ -1,5 +1,5 @@
 // The rendered images obey rig.yml exactly (triangulated head points within 1 mm) and the
-// FORMATS.md angle convention (the nose moves the way the matrices say).
+// docs/formats.md angle convention (the nose moves the way the matrices say).
 #include <cstdio>
 #include <filesystem>
 

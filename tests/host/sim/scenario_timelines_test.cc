@@ -174,7 +174,7 @@ TEST(SimPitchWide, PitchesFortyFiveDownThenUpThenTheFourYawPitchCorners) {
     EXPECT_LT(std::abs(h.roll_deg), 3) << t;  // small sway only
   }
   std::printf("pitch %.1f .. %.1f\n", min_p, max_p);
-  EXPECT_GE(max_p, 44);     // down (FORMATS.md: positive pitch moves the nose towards +y)
+  EXPECT_GE(max_p, 44);     // down (docs/formats.md: positive pitch moves the nose towards +y)
   EXPECT_LE(min_p, -44);    // up
   EXPECT_LT(t_max, t_min);  // down first, as pitch_roll does
   for (int y = 0; y < 2; ++y)

@@ -15,7 +15,7 @@ TEST(SimZones, EyeAnglesRoundTrip) {
       EXPECT_NEAR(y, y2, 1e-9);
       EXPECT_NEAR(p, p2, 1e-9);
     }
-  // Positive pitch looks down (+y), positive yaw towards -x (FORMATS.md matrices).
+  // Positive pitch looks down (+y), positive yaw towards -x (docs/formats.md matrices).
   EXPECT_GT(eye_direction_in_head(0, 10)[1], 0);
   EXPECT_LT(eye_direction_in_head(10, 0)[0], 0);
 }
