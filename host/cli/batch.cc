@@ -156,6 +156,7 @@ int run_batch(int argc, char** argv) {
     if (!options.tasks_file.empty()) inputs.push_back(options.tasks_file);
     Status s = check_output_apart(*root, "-o", inputs, "the input");
     if (s.ok()) s = check_output_apart(batch_json_path, "--batch-json", inputs, "the input");
+    if (s.ok()) s = check_replaceable_batch_json(batch_json_path);
     if (!s.ok()) {
       std::fprintf(stderr, "gazeflow batch: %s\n", s.message().c_str());
       return kExitUsage;

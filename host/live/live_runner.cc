@@ -1,6 +1,8 @@
 // gazeflow live: capture threads -> FrameFeed -> SessionGraph (push mode) -> CSV + MQTT.
 #include "host/live/live_runner.h"
 
+#include "host/io/output_files.h"
+
 #include <atomic>
 #include <chrono>
 #include <deque>
@@ -462,7 +464,7 @@ Status run_live(std::vector<RigSpec> specs, const LiveOptions& options, KernelSe
       final_status.mqtt_queued = m.queued;
     }
     r.report->status = final_status;
-    if (Status s = write_live_json(r.report->out_dir + "/live.json", final_status);
+    if (Status s = write_live_json(r.report->out_dir + "/" + output_files::kLive, final_status);
         !s.ok() && r.report->exit_code == 0) {
       r.report->exit_code = 1;
       r.report->message = "rig " + r.spec.name + ": " + s.message();

@@ -2,6 +2,7 @@
 #include "host/run/batch_collect.h"
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -109,6 +110,15 @@ Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* ent
     return Status::Error(dir + "/job.json: key 'tasks' must be a positive count");
   RunOptionsRecord options;
   if (Status s = job_options(job, dir + "/job.json", &options); !s.ok()) return s;
+  // ROOT's batch.json and sessions.csv are ours to rewrite only when absent or ours.
+  if (Status s = check_replaceable_batch_json(root + "/batch.json"); !s.ok()) return s;
+  {
+    std::ifstream in(root + "/sessions.csv", std::ios::binary);
+    std::string first;
+    if (in && std::getline(in, first) && first.rfind("name,session,status,", 0) != 0)
+      return Status::Error(root + "/sessions.csv: exists and is not one gazeflow wrote: not "
+                           "overwritten");
+  }
 
   // What the tasks reported, by output name. A task file that exists must parse: a broken
   // one is an error, not a missing task.

@@ -4,6 +4,7 @@
 #include "host/io/quote.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <utility>
 
@@ -118,6 +119,18 @@ Status read_batch_json(const std::string& path, std::vector<BatchEntry>* entries
     if (Status s = batch_entry_of(e, path, &b); !s.ok()) return s;
     entries->push_back(std::move(b));
   }
+  return Status::Ok();
+}
+
+Status check_replaceable_batch_json(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (!fs::exists(st)) return Status::Ok();
+  json::Value doc;
+  if (!fs::is_regular_file(st) || !json::parse_file(path, &doc).ok() || !doc.find("sessions"))
+    return Status::Error(path + ": exists and is not a batch.json gazeflow wrote: not "
+                         "overwritten (choose another -o or --batch-json)");
   return Status::Ok();
 }
 

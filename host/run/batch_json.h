@@ -37,5 +37,9 @@ Status run_numbers_of(const json::Value& v, const std::string& where, BatchEntry
 // Reads ROOT/batch.json back; errors name the file.
 Status read_batch_json(const std::string& path, std::vector<BatchEntry>* entries);
 Status write_batch_json(const std::string& path, const std::vector<BatchEntry>& entries);
+// Whether `path` may be (re)written as a batch.json: absent, or a regular file holding a JSON
+// object with a "sessions" key (one we wrote). A file of the user's by that name is never
+// overwritten (docs/guarantees.md); the error names it.
+Status check_replaceable_batch_json(const std::string& path);
 
 }  // namespace gazeflow

@@ -79,7 +79,7 @@ Status check_output_dir_writable(const std::string& dir) {
   bool holds = false;
   std::string which;
   for (const char* name : {output_files::kPoses, output_files::kEvents, output_files::kSummary,
-                           output_files::kEval, output_files::kOpenFace})
+                           output_files::kEval, output_files::kOpenFace, output_files::kLive})
     if (fs::exists(fs::symlink_status(dir + "/" + name, ec)) && !holds) {
       holds = true;
       which = name;

@@ -28,7 +28,7 @@ struct AnalyticsSetup {
 };
 
 // An error when `dir` holds files of an output's names (poses.csv, events.csv, summary.json,
-// eval.json, openface.csv) that no gazeflow run wrote: a run never overwrites those
+// eval.json, openface.csv, live.json) that no gazeflow run wrote: a run never overwrites those
 // (docs/guarantees.md). An absent directory, or one without such files, is fine.
 Status check_output_dir_writable(const std::string& dir);
 

@@ -186,5 +186,37 @@ TEST_F(OutputSafety, SlurmNeverWritesOverAFolderOfTheUsersOwn) {
   EXPECT_EQ(gazeflow(cmd + " --seed 3").code, 0);  // its own files: rewritten
 }
 
+// batch.json and sessions.csv of the user's own are never overwritten by batch or --collect.
+TEST_F(OutputSafety, BookkeepingFilesOfTheUsersOwnAreNeverOverwritten) {
+  const std::string s = session_in("bk_in", "s1", 3);
+  const fs::path out = root_ / "bk_out";
+  fs::create_directories(out);
+  std::ofstream(out / "batch.json") << "my notes\n";
+  std::ofstream(root_ / "mine.json") << "{\"mine\": 1}\n";
+  Result r = gazeflow("batch " + s + " -o " + out.string() + kOpts);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  r = gazeflow("batch " + s + " -o " + out.string() + " --batch-json " +
+               (root_ / "mine.json").string() + kOpts);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(slurp(out / "batch.json"), "my notes\n");
+  EXPECT_EQ(slurp(root_ / "mine.json"), "{\"mine\": 1}\n");
+  EXPECT_FALSE(fs::exists(out / "s1"));
+  // An earlier batch.json of gazeflow's own is rewritten.
+  fs::remove(out / "batch.json");
+  ASSERT_EQ(gazeflow("batch " + s + " -o " + out.string() + kOpts).code, 0);
+  EXPECT_EQ(gazeflow("batch " + s + " -o " + out.string() + kOpts + " --redo").code, 0);
+
+  // --collect: a sessions.csv of the user's own in the job's ROOT stays.
+  const fs::path m = root_ / "bk_in" / "sessions.txt";
+  std::ofstream(m) << "s1\n";
+  const fs::path job = root_ / "bk_job";
+  ASSERT_EQ(gazeflow("slurm --manifest " + m.string() + " -o " + job.string() + kOpts).code, 0);
+  std::ofstream(job / "sessions.csv") << "subject,age\n";
+  r = gazeflow("slurm --collect " + job.string());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(slurp(job / "sessions.csv"), "subject,age\n");
+}
+
 }  // namespace
 }  // namespace gazeflow
