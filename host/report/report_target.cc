@@ -2,8 +2,8 @@
 #include "host/report/report_target.h"
 
 #include <filesystem>
-#include <fstream>
 
+#include "host/io/file_head.h"
 #include "host/io/output_files.h"
 #include "host/io/path_safety.h"
 
@@ -23,11 +23,7 @@ Status check_replaceable_report(const std::string& html) {
   if (!fs::exists(st)) return Status::Ok();
   if (!fs::is_regular_file(st))
     return Status::Error(html + ": exists and is not a file gazeflow wrote: not overwritten");
-  std::ifstream in(html, std::ios::binary);
-  std::string head(kHeadBytes, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
-  if (head.find(kGeneratorMeta) == std::string::npos)
+  if (file_head(html, kHeadBytes).find(kGeneratorMeta) == std::string::npos)
     return Status::Error(html + ": exists and is not a gazeflow report: not overwritten "
                          "(choose another -o)");
   return Status::Ok();

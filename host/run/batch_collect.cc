@@ -2,7 +2,6 @@
 #include "host/run/batch_collect.h"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -10,6 +9,7 @@
 #include "engine/analytics/event.h"
 #include "host/eval/run_output_check.h"
 #include "host/io/atomic_file.h"
+#include "host/io/file_head.h"
 #include "host/io/csv.h"
 #include "host/io/json.h"
 #include "host/io/output_files.h"
@@ -23,6 +23,9 @@
 namespace gazeflow {
 
 namespace {
+
+// The start of sessions.csv's header in every gazeflow version (later ones add columns).
+constexpr const char* kSessionsCsvStart = "name,session,status,";
 
 double number(const json::Value* v) { return v && v->is_number() ? v->number : std::nan(""); }
 
@@ -112,13 +115,10 @@ Status collect_slurm_batch(const std::string& root, std::vector<BatchEntry>* ent
   if (Status s = job_options(job, dir + "/job.json", &options); !s.ok()) return s;
   // ROOT's batch.json and sessions.csv are ours to rewrite only when absent or ours.
   if (Status s = check_replaceable_batch_json(root + "/batch.json"); !s.ok()) return s;
-  {
-    std::ifstream in(root + "/sessions.csv", std::ios::binary);
-    std::string first;
-    if (in && std::getline(in, first) && first.rfind("name,session,status,", 0) != 0)
-      return Status::Error(root + "/sessions.csv: exists and is not one gazeflow wrote: not "
-                           "overwritten");
-  }
+  if (std::error_code ec; fs::exists(root + "/sessions.csv", ec) &&
+                          file_first_line(root + "/sessions.csv").rfind(kSessionsCsvStart, 0) != 0)
+    return Status::Error(root + "/sessions.csv: exists and is not one gazeflow wrote: not "
+                         "overwritten");
 
   // What the tasks reported, by output name. A task file that exists must parse: a broken
   // one is an error, not a missing task.

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
+#include "host/io/file_head.h"
 #include "host/io/json.h"
 #include "host/run/pose_row.h"
 
@@ -51,20 +51,12 @@ void SessionOutput::release_marker() {
 
 namespace {
 
-// The first line of `path`, "" when it cannot be read.
-std::string first_line(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (in) std::getline(in, line);
-  return line;
-}
-
 // Whether `dir` is an earlier gazeflow run's output: its run marker, a poses.csv with our
 // header, or a summary.json of ours. Only then may its output files be removed or replaced.
 bool is_earlier_output(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir + "/" + output_files::kRunMarker, ec)) return true;
-  if (first_line(dir + "/" + output_files::kPoses).rfind(kPosesHeader, 0) == 0) return true;
+  if (file_first_line(dir + "/" + output_files::kPoses).rfind(kPosesHeader, 0) == 0) return true;
   json::Value summary;
   return json::parse_file(dir + "/" + output_files::kSummary, &summary).ok() &&
          summary.find("input") && summary.find("frames");

@@ -5,9 +5,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "host/io/atomic_file.h"
+#include "host/io/file_head.h"
 #include "host/io/json.h"
 #include "host/io/quote.h"
 #include "host/run/batch_share.h"
@@ -95,10 +95,7 @@ Status write_slurm_job(const SlurmJobSpec& spec, std::string* script, int* tasks
   for (const char* name : {"manifest.txt", "job.json", "job.sbatch"}) {
     const std::string p = dir + "/" + name;
     if (!fs::exists(fs::symlink_status(p, ec))) continue;
-    std::ifstream in(p, std::ios::binary);
-    std::string head(kOwnHeadBytes, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(in.gcount()));
+    const std::string head = file_head(p, kOwnHeadBytes);
     const bool ours = fs::is_regular_file(fs::symlink_status(p, ec)) &&
                       (head.rfind(kResolvedListHeader, 0) == 0 ||
                        head.rfind("# gazeflow slurm:", 0) == 0 ||  // an older job's manifest

@@ -14,6 +14,7 @@
 #include "host/io/poses_csv.h"
 #include "host/io/session_fingerprint.h"
 #include "host/io/truth_csv.h"
+#include "tests/host/temp_tree.h"
 
 namespace gazeflow::testing {
 
@@ -94,25 +95,11 @@ inline std::vector<PoseRow> poses_from_truth(const std::vector<TruthRow>& truth,
 }
 
 // A fresh, empty directory under the system temp dir, unique per test and process,
-// removed with everything in it when the object goes out of scope.
-class ScopedDir {
+// removed with everything in it when the object goes out of scope (test::TempTree).
+class ScopedDir : public test::TempTree {
  public:
-  explicit ScopedDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("gazeflow_eval_" + name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScopedDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScopedDir(const ScopedDir&) = delete;
-  ScopedDir& operator=(const ScopedDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+  explicit ScopedDir(const std::string& name) : TempTree("gazeflow_eval_" + name) {}
+  const std::filesystem::path& path() const { return root(); }
 };
 
 }  // namespace gazeflow::testing

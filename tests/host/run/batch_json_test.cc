@@ -3,12 +3,13 @@
 #include "host/run/batch_json.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
+#include "tests/host/temp_tree.h"
 
 namespace gazeflow {
 namespace {
@@ -17,12 +18,6 @@ namespace fs = std::filesystem;
 
 class BatchJson : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("gazeflow_batch_json_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // ROOT/batch.json with one session entry of these members.
   std::string write(const std::string& members) {
     const fs::path p = dir_ / "batch.json";
@@ -30,7 +25,8 @@ class BatchJson : public ::testing::Test {
                      << members << "}]}\n";
     return p.string();
   }
-  fs::path dir_;
+  test::TempTree tree_{"gazeflow_batch_json"};
+  const fs::path& dir_ = tree_.root();
 };
 
 TEST_F(BatchJson, EntriesReadBackAsWritten) {
