@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/gaze/eye_geometry.h"
+#include "engine/gaze/iris_fit.h"
 #include "engine/gaze/pupil_fit.h"
 #include "engine/geometry/projection.h"
 #include "engine/geometry/triangulation.h"
@@ -58,6 +59,11 @@ Status EyeStage::release(NccKernel& ncc) {
 double EyeStage::aperture_px(const Eye& e, Camera cam, const cv::Vec3d& X) const {
   const cv::Vec3d Xc = to_camera_frame(rig_, cam, X);
   return e.aperture_mm * intrinsics(rig_, cam).K(0, 0) / std::max(1.0, Xc[2]);
+}
+
+double EyeStage::iris_px(Camera cam, const cv::Vec3d& X) const {
+  const cv::Vec3d Xc = to_camera_frame(rig_, cam, X);
+  return options_.iris_radius_mm * intrinsics(rig_, cam).K(0, 0) / std::max(1.0, Xc[2]);
 }
 
 bool EyeStage::sees(Camera cam, const cv::Vec3d& X, const cv::Vec3d& rest) const {
@@ -125,6 +131,28 @@ Status EyeStage::init(const StereoFrame& frame, FaceModel* model, NccKernel& ncc
           !s.ok())
         return s;
       if (ok) px[c] = p;
+    }
+    // The rest is where tracking will measure: the iris' centre when both cameras see it.
+    if (options_.use_iris) {
+      cv::Point2d iris[2];
+      bool both = true;
+      for (Camera cam : {Camera::kRight, Camera::kLeft}) {
+        const int c = static_cast<int>(cam);
+        IrisFit f;
+        cv::Point2d guess = px[c];
+        for (int pass = 0; pass < options_.iris_passes + 1; ++pass) {
+          const IrisFit g = fit_iris(*images[c], guess, iris_px(cam, X.X), options_.iris);
+          if (!g.ok) break;
+          f = g;
+          guess = g.centre;
+        }
+        both = both && f.ok;
+        iris[c] = f.centre;
+      }
+      if (both)
+        for (int c = 0; c < 2; ++c)
+          px[c] = cv::norm(px[c] - iris[c]) <= options_.iris_agreement * iris_px(static_cast<Camera>(c), X.X)
+                      ? 0.5 * (px[c] + iris[c]) : iris[c];
     }
     const TriangulatedPoint X2 = triangulate(rig_, px[0], px[1]);
     if (X2.valid && X2.max_error_px() <= 3.0) e.pupil = X2.X - model->centre_in_cam;
@@ -206,6 +234,8 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
     bool fit_ok = false;
     bool no_pupil = false;  // the window shows no pupil at all
     double sigma_u = 0, sigma_v = 0;
+    bool iris_ok = false;   // the limbus was fitted: the eye is open, o.centre is its centre
+    cv::Point2d predicted;  // where the last eye direction puts the eye at this pose
   };
   std::vector<Obs> obs;
   for (size_t i = 0; i < slots.size() && i < results.size(); ++i) {
@@ -231,6 +261,7 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
           cv::norm(p - o.model_px) <= options_.max_pupil_offset * o.ap_px)
         o.centre = p;
     }
+    o.predicted = o.centre;
     obs.push_back(o);
   }
   // §6.1.3: every eye patch of the frame in one projection batch per pass.
@@ -267,6 +298,32 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
       o.sigma_v = f.sigma_v;
     }
   }
+  // The iris (docs/gaze.md "The iris"), searched from where the last eye direction puts it.
+  if (options_.use_iris)
+    for (Obs& o : obs) {
+      const double R = iris_px(o.cam, pose.apply(eye_[o.eye].pupil));
+      IrisFit f;
+      // From the prediction, not from the pupil: a small or low-contrast pupil's fit can
+      // land on a lash line, the limbus' circle cannot.
+      cv::Point2d guess = o.predicted;
+      for (int pass = 0; pass < options_.iris_passes; ++pass) {
+        const IrisFit g = fit_iris(*images[static_cast<int>(o.cam)], guess, R, options_.iris);
+        if (!g.ok) break;
+        f = g;
+        guess = g.centre;
+      }
+      if (!f.ok || cv::norm(f.centre - o.model_px) > options_.max_pupil_offset * o.ap_px) continue;
+      o.iris_ok = true;
+      // Pupil and limbus are concentric: where both are found and agree, their mean (each
+      // has its own error: lid shadows shift the darkest pixels, lash lines the limbus);
+      // where they disagree the pupil, tracked by its own template, is kept; where no pupil
+      // is found (a lid over it, a glint, a pale pupil) the limbus alone.
+      if (!o.fit_ok) {
+        o.centre = f.centre;
+      } else if (cv::norm(o.centre - f.centre) <= options_.iris_agreement * R) {
+        o.centre = 0.5 * (o.centre + f.centre);
+      }
+    }
   // Openness (§6.1.3): the pupil's height over its width. The thesis divides the height by
   // the height at creation; the width of the same blob is a reference that needs no creation
   // frame and follows the eye's distance and the camera's view (a round pupil reads 1; the
@@ -274,17 +331,26 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
   std::vector<EyeRay> rays;
   double open_min[2] = {2, 2};
   for (const Obs& o : obs) {
-    if (o.no_pupil) {  // no pupil where the pose puts the eye: closed (or covered)
+    if (o.no_pupil && !o.iris_ok) {  // no pupil and no iris where the pose puts the eye: closed
       open_min[o.eye] = 0;
       continue;
     }
-    if (!o.fit_ok || !(o.sigma_u > 0)) continue;
     const Eye& e = eye_[o.eye];
-    const double open = std::min(1.0, o.sigma_v / o.sigma_u);
+    double open;
+    if (o.fit_ok && o.sigma_u > 0) {
+      open = std::min(1.0, o.sigma_v / o.sigma_u);
+      // A lid over the pupil with the limbus' sides in view is a look down or a heavy lid,
+      // not a closure: an eye is closed only where no iris is seen either.
+      if (o.iris_ok) open = std::max(open, options_.iris_open);
+    } else if (o.iris_ok) {
+      open = options_.iris_open;
+    } else {
+      continue;
+    }
     // A failed correlation with a round pupil is an occlusion, not a closed eye: unknown.
-    if (!o.ncc_ok && open > options_.closed_fraction) continue;
+    if (!o.ncc_ok && !o.iris_ok && open > options_.closed_fraction) continue;
     open_min[o.eye] = std::min(open_min[o.eye], open);
-    if (!o.ncc_ok || open <= options_.closed_fraction) continue;
+    if (!(o.ncc_ok || o.iris_ok) || open <= options_.closed_fraction) continue;
     const EyeRay ray = make_eye_ray(rig_, o.cam, pose, e.pupil, v0_, o.centre);
     if (angle_deg(eye_direction(ray, r), ray.v0) <= options_.max_eye_angle_deg) rays.push_back(ray);
   }

@@ -64,6 +64,8 @@ class EyeStage {
   };
   // Aperture in pixels of camera `cam` at a right-frame eye position.
   double aperture_px(const Eye& e, Camera cam, const cv::Vec3d& X) const;
+  // Expected iris radius in pixels of camera `cam` at a right-frame eye position.
+  double iris_px(Camera cam, const cv::Vec3d& X) const;
   bool sees(Camera cam, const cv::Vec3d& X, const cv::Vec3d& rest_dir) const;
   void head_only(const Pose& pose, GazeResult* out) const;
 

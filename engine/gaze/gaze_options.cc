@@ -25,6 +25,13 @@ Status GazeOptions::Check() const {
   if (!(max_view_angle_deg > 0 && max_view_angle_deg < 90) || !(head_only_yaw_deg >= 0) || !(max_hold_s >= 0) ||
       !(head_zone_max_deg > 0))
     return Status::Error("gaze: view and head-only angles out of range");
+  if (!(iris_radius_mm > 1 && iris_radius_mm < 15) || iris_passes < 1 ||
+      !(iris.min_radius > 0 && iris.max_radius > iris.min_radius) ||
+      !(iris.ray_step_deg >= 1 && iris.side_span_deg >= 0 && iris.side_span_deg < 90) ||
+      !(iris.radius_tolerance > 0 && iris.radius_tolerance < 1) || !(iris.inlier_px > 0) ||
+      iris.min_inliers < 3 || iris.min_side_inliers < 0 || !(iris_agreement >= 0) ||
+      !(iris_open > closed_fraction && iris_open <= 1))
+    return Status::Error("gaze: iris fit options out of range");
   for (const Zone& z : zones)
     if (z.name.empty() || !(z.radius_deg > 0) || !std::isfinite(z.center[0]) ||
         !std::isfinite(z.center[1]) || !std::isfinite(z.center[2]))

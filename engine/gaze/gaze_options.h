@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/status.h"
+#include "engine/gaze/iris_fit.h"
 #include "engine/gaze/ocular_calibration.h"
 #include "engine/gaze/zones.h"
 
@@ -29,6 +30,19 @@ struct GazeOptions {
   double glint = 0.05;
   double max_pupil_offset = 0.6;
   int pupil_passes = 2;  // fit, re-centre the window on the fit, fit again
+  // The iris (docs/gaze.md "The iris"): its limbus fitted around the pupil's centre gives the
+  // eye's centre wherever it is found, and shows the eye open when the lids cover the pupil.
+  // The expected radius is the adult mean (a visible iris diameter of about 11.8 mm, with
+  // little spread between people); the fit accepts radius_tolerance around it.
+  bool use_iris = true;
+  double iris_radius_mm = 5.9;
+  int iris_passes = 2;  // fit, fit again from the fitted centre
+  // Pupil and iris centres within this many iris radii of each other agree.
+  double iris_agreement = 0.25;
+  // The openness reported for an eye whose limbus is seen but whose pupil is lid-cut: above
+  // closed_fraction (the eye is open) and below a round pupil's 1.
+  double iris_open = 0.6;
+  IrisFitOptions iris;
   // §6.1.3: at or below this openness (current / initial pupil height) the eye direction is
   // not measured and the last one is kept.
   double closed_fraction = 0.5;

@@ -38,13 +38,15 @@ const char* const kUsage =
     "  --exposure MS        exposure time for motion blur (default 8, night 16)\n"
     "  --aperture MM        lens aperture for defocus, 0 = none (default 4)\n"
     "  --face PATH          face photo, or 'procedural' (default: skimage astronaut.png)\n"
+    "  --eyes NAME          eye appearance: dark, light (an iris brighter than the sclera's\n"
+    "                       edge, as under infrared), hooded (heavy upper lids) (default dark)\n"
     "  --expressions SCALE  facial expression amplitudes (jaw, smile, brows), 0 = rigid\n"
     "                       face, up to 2 (default 1; only talking has expressions)\n";
 
 int run_synth(int argc, char** argv) {
   Args args({"scenario", "out", "seconds", "seed", "baseline", "convergence", "width", "height",
              "focal", "distortion", "distance", "fps", "brightness", "noise", "exposure",
-             "aperture", "face", "expressions"},
+             "aperture", "face", "eyes", "expressions"},
             {});
   if (!args.parse(argc, argv)) {
     std::fprintf(stderr, "gazeflow synth: %s (see --help)\n", args.error().c_str());
@@ -89,6 +91,7 @@ int run_synth(int argc, char** argv) {
   }
   o.seed = static_cast<uint32_t>(seed);
   o.face_photo = args.get_or("face", "");
+  o.eyes = args.get_or("eyes", o.eyes);
   if (Status s = o.Check(); !s) {
     std::fprintf(stderr, "gazeflow synth: %s\n", s.message().c_str());
     return 2;

@@ -33,14 +33,32 @@ void write_bins(json::JsonWriter& w, const char* key, const std::vector<BinError
   w.end_array();
 }
 
-// Gaze errors report mean / median / p90 (the tail of a gaze estimate is wide: p90, not p95).
+// Gaze errors report mean / median / p90 (the tail of a gaze estimate is wide), and p95 next
+// to it so the tail compares with the pose errors' p95.
 void write_gaze_stats(json::JsonWriter& w, const ErrorStats& s) {
   w.begin_object();
   w.key("frames").value(s.count);
   w.key("mean_deg").value(s.mean);
   w.key("median_deg").value(s.median);
   w.key("p90_deg").value(s.p90);
+  w.key("p95_deg").value(s.p95);
   w.end_object();
+}
+
+// Per-zone recall and precision, then the worst recall (null when no zone has enough frames).
+void write_zone_recall(json::JsonWriter& w, const ZoneEval& z) {
+  w.key("per_zone").begin_object();
+  for (const auto& [zone, s] : z.per_zone) {
+    w.key(zone).begin_object();
+    w.key("frames").value(s.frames);
+    w.key("recall").value(s.recall);
+    w.key("precision").value(s.precision);
+    w.end_object();
+  }
+  w.end_object();
+  w.key("min_recall").value(z.min_recall);
+  if (z.min_recall_zone.empty()) w.key("min_recall_zone").null();
+  else w.key("min_recall_zone").value(z.min_recall_zone);
 }
 
 void write_truth_estimate(json::JsonWriter& w, const char* key, double truth, double est,
@@ -63,8 +81,12 @@ void write_gaze(json::JsonWriter& w, const GazeEval& g) {
   w.key("mean_deg").value(g.error_deg.mean);
   w.key("median_deg").value(g.error_deg.median);
   w.key("p90_deg").value(g.error_deg.p90);
+  w.key("p95_deg").value(g.error_deg.p95);
   w.key("by_source").begin_object();
   for (const auto& [source, stats] : g.by_source) write_gaze_stats(w.key(source), stats);
+  w.end_object();
+  w.key("by_vertical").begin_object();
+  for (const auto& [dir, stats] : g.by_vertical) write_gaze_stats(w.key(dir), stats);
   w.end_object();
   w.end_object();
 }
@@ -110,6 +132,25 @@ void append(std::string* out, const char* f, const std::string& a, const std::st
   char buf[512];
   std::snprintf(buf, sizeof buf, f, a.c_str(), b.c_str(), c.c_str(), d.c_str(), e.c_str());
   *out += buf;
+}
+
+// One split of the gaze error: "  eyes  mean 1.20  median ...  (N frames)", the name padded to
+// `width` so that the lines of one split align.
+void format_gaze_line(std::string* o, const std::string& name, size_t width, const ErrorStats& s) {
+  const std::string padded = name + std::string(width > name.size() ? width - name.size() : 0, ' ');
+  append(o, "  %s mean %s  median %s  p90 %s", padded, fmt(s.mean), fmt(s.median), fmt(s.p90));
+  append(o, "  p95 %s  (%s frames)\n", fmt(s.p95), std::to_string(s.count));
+}
+
+// After the confusion matrix, zone names padded to `width` like its rows.
+void format_zone_recall(std::string* o, const ZoneEval& z, size_t width) {
+  for (const auto& [zone, s] : z.per_zone)
+    append(o, "  recall  %s %6s of %-5s precision %6s\n",
+           zone + std::string(width - zone.size(), ' '), fmt(100 * s.recall, "%.1f%%"),
+           std::to_string(s.frames), fmt(100 * s.precision, "%.1f%%"));
+  if (!z.min_recall_zone.empty())
+    append(o, "  lowest recall: %s %s%% (zones with at least %s eyes-open frames)\n",
+           z.min_recall_zone, fmt(100 * z.min_recall, "%.1f"), std::to_string(kMinRecallFrames));
 }
 
 }  // namespace
@@ -181,6 +222,7 @@ std::string eval_report_json(const EvalReport& r) {
       w.end_array();
     }
     w.end_array();
+    write_zone_recall(w, r.zones);
     w.end_object();
   }
   w.key("blinks");
@@ -266,6 +308,7 @@ std::string format_eval_table(const EvalReport& r) {
       for (int n : r.zones.confusion[i]) append(&o, " %6s", std::to_string(n));
       o += "\n";
     }
+    format_zone_recall(&o, r.zones, width);
   }
   if (r.blinks.available) {
     append(&o, "blinks: precision %s  recall %s  (%s true, %s detected)\n",
@@ -279,9 +322,8 @@ std::string format_eval_table(const EvalReport& r) {
     const ErrorStats& g = r.gaze.error_deg;
     append(&o, "gaze direction error (deg): mean %s  median %s  p90 %s  (%s frames, eyes open)\n",
            fmt(g.mean), fmt(g.median), fmt(g.p90), std::to_string(g.count));
-    for (const auto& [source, s] : r.gaze.by_source)
-      append(&o, "  %-5s mean %s  median %s  p90 %s  (%s frames)\n", source, fmt(s.mean),
-             fmt(s.median), fmt(s.p90), std::to_string(s.count));
+    for (const auto& [source, s] : r.gaze.by_source) format_gaze_line(&o, source, 5, s);
+    for (const auto& [dir, s] : r.gaze.by_vertical) format_gaze_line(&o, "pitch " + dir, 11, s);
   }
   if (r.distraction.available) {
     const DistractionEval& d = r.distraction;

@@ -69,6 +69,15 @@ struct FrontalReturnEval {
   double mean_err_deg = std::nan("");   // their mean geodesic error
 };
 
+// One zone's share of ZoneEval, over the frames after init with eyes open.
+struct ZoneRecall {
+  int frames = 0;     // frames whose true zone is this one
+  int correct = 0;    // of those, estimated as this zone
+  int estimated = 0;  // frames estimated as this zone, whatever the truth (none included)
+  double recall = std::nan("");     // correct / frames
+  double precision = std::nan("");  // correct / estimated
+};
+
 struct ZoneEval {
   bool available = false;  // both tables name a zone somewhere
   int frames = 0;          // frames after init whose truth has a zone, with eyes open
@@ -81,7 +90,16 @@ struct ZoneEval {
   // kNoZone, stands for an empty zone.
   std::vector<std::string> labels;
   std::vector<std::vector<int>> confusion;
+  // Recall and precision of each zone label (kNoZone left out), eyes open only.
+  std::map<std::string, ZoneRecall> per_zone;
+  // The lowest recall over the zones with at least kMinRecallFrames frames, and its zone
+  // ("" and NaN when none has that many): the zone the classifier serves worst.
+  double min_recall = std::nan("");
+  std::string min_recall_zone;
 };
+
+// A zone seen on fewer eyes-open frames than this is too rare for its recall to rank it.
+inline constexpr int kMinRecallFrames = 10;
 
 inline constexpr const char* kNoZone = "(none)";
 
@@ -97,10 +115,17 @@ struct BlinkEval {
 // frames after init where the estimate has a gaze and the truth has open, unoccluded eyes.
 struct GazeEval {
   bool available = false;  // the estimate has a gaze direction somewhere
-  ErrorStats error_deg;    // count = frames scored; mean, median, p90 reported
+  ErrorStats error_deg;    // count = frames scored; mean, median, p90, p95 reported
   // Split by poses.csv's gaze_source (eyes, held, head) when that column exists.
   std::map<std::string, ErrorStats> by_source;
+  // Split by the true eye-in-head pitch (truth.csv eye_pitch_deg, positive = down):
+  // "down" >= +kGazeVerticalDeg, "up" <= -kGazeVerticalDeg, "level" between. The
+  // downward zones (phone, dashboard, gps) need the eyes lowered, so a pitch-dependent gaze
+  // error shows here before it shows in the overall mean.
+  std::map<std::string, ErrorStats> by_vertical;
 };
+
+inline constexpr double kGazeVerticalDeg = 8.0;
 
 // Mean |eye_open estimate - truth| over the frames after init where the estimate is known
 // (the mean of the eyes it reports).

@@ -157,7 +157,7 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
       const double err = direction_angle_deg({p->gaze_d[0], p->gaze_d[1], p->gaze_d[2]},
                                              true_gaze_direction(t));
       if (std::isfinite(err)) {
-        gaze_errors.push_back({err, p->gaze_source});
+        gaze_errors.push_back({err, p->gaze_source, t.eye_pitch_deg});
         ef.gaze_err_deg = err;
       }
     }

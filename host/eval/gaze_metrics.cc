@@ -21,16 +21,28 @@ double direction_angle_deg(const cv::Vec3d& a, const cv::Vec3d& b) {
   return std::atan2(cv::norm(a.cross(b)), a.dot(b)) * 180.0 / M_PI;
 }
 
+const char* gaze_vertical(double eye_pitch_deg) {
+  if (std::isnan(eye_pitch_deg)) return nullptr;
+  // eye_direction_in_head's y is sin(pitch), and the camera's y points down.
+  if (eye_pitch_deg >= kGazeVerticalDeg) return "down";
+  if (eye_pitch_deg <= -kGazeVerticalDeg) return "up";
+  return "level";
+}
+
 GazeEval gaze_scores(const std::vector<GazeErrorSample>& samples) {
   GazeEval g;
   std::vector<double> all;
   std::map<std::string, std::vector<double>> by_source;
+  // All three keys, even empty, so eval.json has the same shape for every session.
+  std::map<std::string, std::vector<double>> by_vertical{{"down", {}}, {"level", {}}, {"up", {}}};
   for (const GazeErrorSample& s : samples) {
     all.push_back(s.error_deg);
     if (!s.source.empty()) by_source[s.source].push_back(s.error_deg);
+    if (const char* v = gaze_vertical(s.true_eye_pitch_deg)) by_vertical[v].push_back(s.error_deg);
   }
   g.error_deg = summarize_errors(std::move(all));
   for (auto& [source, errors] : by_source) g.by_source[source] = summarize_errors(std::move(errors));
+  for (auto& [dir, errors] : by_vertical) g.by_vertical[dir] = summarize_errors(std::move(errors));
   return g;
 }
 

@@ -1,6 +1,8 @@
 // Gaze scores: the true gaze direction of a truth row, the angle to the estimated one
-// (GazeEval, split by gaze source), and the eye-openness error (EyeOpenEval).
+// (GazeEval, split by gaze source and by the true eye pitch), and the eye-openness error
+// (EyeOpenEval).
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -20,8 +22,13 @@ double direction_angle_deg(const cv::Vec3d& a, const cv::Vec3d& b);
 struct GazeErrorSample {
   double error_deg = 0;
   std::string source;  // poses.csv gaze_source; "" when the column is absent
+  double true_eye_pitch_deg = std::nan("");  // truth.csv eye_pitch_deg, positive = down
 };
-// The sources split is filled only for samples that name one. `available` is left false.
+// "down", "level" or "up" for a true eye-in-head pitch (GazeEval::by_vertical); nullptr for NaN.
+const char* gaze_vertical(double eye_pitch_deg);
+// The sources split is filled only for samples that name one; by_vertical always has "down",
+// "level" and "up" (count 0 when empty) and leaves out samples with a NaN pitch. `available` is
+// left false.
 GazeEval gaze_scores(const std::vector<GazeErrorSample>& samples);
 
 // est_open[i] NaN = unknown (not scored). `available` is left false.

@@ -25,17 +25,20 @@ constexpr double kChinY = 96;
 
 // Lid curves at eye-local dx (head-frame mm from the eye centre), y down: the aperture is
 // upper_lid(dx, open) < dy < lower_lid(dx). The upper lid comes down to meet the lower one.
-inline double lower_lid(double dx) {
+// `lower` and `upper` are the margins' distances from the eye centre at dx = 0 (the
+// simulator's eye variants and the lids following the eye move them).
+inline double lower_lid(double dx, double lower = kLowerLid) {
   const double t = dx / kApertureHalfWidth;
-  return t * t >= 1 ? 0.0 : kLowerLid * std::pow(1 - t * t, 0.8);
+  return t * t >= 1 ? 0.0 : lower * std::pow(1 - t * t, 0.8);
 }
-inline double upper_lid_open(double dx) {
+inline double upper_lid_open(double dx, double upper = kUpperLid) {
   const double t = dx / kApertureHalfWidth;
-  return t * t >= 1 ? 0.0 : -kUpperLid * std::pow(1 - t * t, 0.7);
+  return t * t >= 1 ? 0.0 : -upper * std::pow(1 - t * t, 0.7);
 }
-inline double upper_lid(double dx, double open) {
-  const double lo = lower_lid(dx);
-  return lo - (lo - upper_lid_open(dx)) * open;
+inline double upper_lid(double dx, double open, double upper = kUpperLid,
+                        double lower = kLowerLid) {
+  const double lo = lower_lid(dx, lower);
+  return lo - (lo - upper_lid_open(dx, upper)) * open;
 }
 
 }  // namespace gazeflow::face

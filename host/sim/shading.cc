@@ -54,14 +54,20 @@ inline bool shade_eye(const ShadeObject& o, const LocalLights& L, const cv::Vec3
                       const cv::Vec3f& N, float albedo, float* out) {
   using namespace face;
   const EyeState& e = *o.eyes;
+  const EyeAppearance& k = e.look;
+  // The lids follow the eye's vertical rotation (the pupil's height on the eyeball, y down),
+  // and never cross: a lid that comes down further than the other goes up is clamped.
+  const double pupil_dy = kEyeballRadius * (e.head_from_eye * cv::Vec3d(0, 0, -1))[1];
+  const double lower_h = std::max(1.0, k.lower_lid_mm + k.lower_follow * pupil_dy);
+  const double upper_h = std::max(-lower_h + 0.5, k.upper_lid_mm - k.upper_follow * pupil_dy);
   for (int s = 0; s < 2; ++s) {
     const cv::Vec3d& c = e.center[s];
     const float dx = P[0] - static_cast<float>(c[0]), dy = P[1] - static_cast<float>(c[1]);
-    if (std::abs(dx) >= kApertureHalfWidth || dy < -kUpperLid - 2 || dy > kLowerLid + 1.5 ||
-        P[2] > c[2])
+    if (std::abs(dx) >= kApertureHalfWidth || dy < -std::max(upper_h, k.upper_lid_mm) - 2 ||
+        dy > lower_h + 1.5 || P[2] > c[2])
       continue;
-    const float lo = static_cast<float>(lower_lid(dx));
-    const float up = static_cast<float>(upper_lid(dx, e.open));
+    const float lo = static_cast<float>(lower_lid(dx, lower_h));
+    const float up = static_cast<float>(upper_lid(dx, e.open, upper_h, lower_h));
     if (dy > up && dy < lo) {
       // Eyeball: its own rotation decides where iris and pupil are.
       const cv::Vec3d v(P[0] - c[0], P[1] - c[1], P[2] - c[2]);
@@ -70,14 +76,15 @@ inline bool shade_eye(const ShadeObject& o, const LocalLights& L, const cv::Vec3
       float a;
       if (u[2] > 0) {
         a = 0.6f;  // behind the equator: never visible through the aperture
-      } else if (rho < kPupilRadius) {
-        a = 0.03f;
-      } else if (rho < kIrisRadius) {
+      } else if (rho < k.pupil_radius_mm) {
+        a = k.pupil_albedo;
+      } else if (rho < k.iris_radius_mm) {
         const double ang = std::atan2(u[1], u[0]);
-        a = static_cast<float>(0.33 * (1 + 0.22 * std::sin(ang * 23) * std::sin(ang * 7 + 1)) *
-                               (rho > kIrisRadius - 0.8 ? 0.55 : 1.0));
+        a = static_cast<float>(k.iris_albedo *
+                               (1 + 0.22 * std::sin(ang * 23) * std::sin(ang * 7 + 1)) *
+                               (rho > k.iris_radius_mm - 0.8 ? k.limbus_factor : 1.0));
       } else {
-        a = 0.78f * (1 - 0.35f * (dx / kApertureHalfWidth) * (dx / kApertureHalfWidth));
+        a = k.sclera_albedo * (1 - 0.35f * (dx / kApertureHalfWidth) * (dx / kApertureHalfWidth));
       }
       cv::Vec3f Ns(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
       Ns *= 1.f / std::sqrt(Ns.dot(Ns));
@@ -85,11 +92,11 @@ inline bool shade_eye(const ShadeObject& o, const LocalLights& L, const cv::Vec3
       *out = light(L, P, Ns, a, 1.8f, 350.f) * lid_shadow;
       return true;
     }
-    const float up_open = static_cast<float>(upper_lid_open(dx));
+    const float up_open = static_cast<float>(upper_lid_open(dx, std::max(upper_h, k.upper_lid_mm)));
     if (dy <= up && dy > up_open - 2.5f) {
       // Eyelid skin (the inpainted photo), a dark lash line at its edge, a crease above.
       float a = albedo;
-      if (up - dy < 0.9f) a *= 0.3f;
+      if (up - dy < 0.9f) a *= k.lash_factor;
       else if (dy < up_open - 1.2f) a *= 0.85f;
       *out = light(L, P, N, a, o.specular, o.shininess);
       return true;

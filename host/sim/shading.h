@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "host/sim/eye_appearance.h"
+
 #include "host/sim/mesh.h"
 #include "host/sim/rasterizer.h"
 
@@ -23,6 +25,7 @@ struct Lights {
 struct EyeState {
   cv::Matx33d head_from_eye = cv::Matx33d::eye();  // eye-in-head rotation
   double open = 1;
+  EyeAppearance look;
   cv::Vec3d center[2];  // eyeball centres (head frame), subject's right (-x) then left
 };
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host/sim/eye_appearance.h"
+
 namespace gazeflow {
 
 const std::vector<std::string>& sim_scenario_names() {
@@ -47,6 +49,7 @@ Status SimOptions::Check() const {
     return bad("exposure must be in [0, frame period] ms");
   if (!(aperture_mm >= 0 && aperture_mm <= 50)) return bad("aperture must be in [0, 50] mm");
   if (!(focus_mm >= 0 && focus_mm <= 100000)) return bad("focus distance must be >= 0 mm");
+  if (EyeAppearance look; !eye_appearance(eyes, &look).ok()) return eye_appearance(eyes, &look);
   if (!(marker_radius_mm > 0 && marker_radius_mm < 50))
     return bad("marker radius must be in (0, 50) mm");
   return Status::Ok();

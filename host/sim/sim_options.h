@@ -44,6 +44,11 @@ struct SimOptions {
   // Face texture: "" finds skimage's astronaut.png and falls back to a procedural face when
   // absent; "procedural" forces the fallback; anything else is a path that must load.
   std::string face_photo;
+  // Eyes: a variant of eye_appearance.h (dark, light, hooded).
+  std::string eyes = "dark";
+  // The lids follow the eye's vertical rotation as real lids do (eye_appearance.h); off, they
+  // stay where they are at rest whatever the eye does (the simulator before it had this).
+  bool lids_follow_eyes = true;
 
   // Test aids: head-frame points drawn as bright unshaded discs on the head surface.
   std::vector<cv::Vec3d> markers;

@@ -221,6 +221,8 @@ void Simulator::render_camera(int c, const std::vector<SceneState>& subs,
   EyeState eyes;
   eyes.center[0] = head_->eyeball_center(-1);
   eyes.center[1] = head_->eyeball_center(1);
+  eye_appearance(options_.eyes, &eyes.look);  // validated by SimOptions::Check
+  if (!options_.lids_follow_eyes) eyes.look.upper_follow = eyes.look.lower_follow = 0;
   ShadeObject head_obj, hand_obj;
   head_obj.albedo = &head_->albedo();
   head_obj.specular = 0.06f;

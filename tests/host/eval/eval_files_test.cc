@@ -95,6 +95,38 @@ TEST(EvalFiles, WritesEvalJsonWithTheKeysToolsRead) {
   for (const char* k : {"gaze", "eye_open", "distraction"})
     EXPECT_TRUE(v.find(k) && v.find(k)->is_object()) << k;
   EXPECT_NE(v.find("zones")->find("accuracy_all_frames"), nullptr);
+  // Per-zone recall: the perfect run gets every eyes-open frame right.
+  const auto* zones = v.find("zones");
+  const auto* per_zone = zones->find("per_zone");
+  ASSERT_TRUE(per_zone && per_zone->is_object());
+  for (const char* zone : {"mirror_left", "mirror_right", "road_center"}) {
+    const auto* z = per_zone->find(zone);
+    ASSERT_NE(z, nullptr) << zone;
+    EXPECT_GT(z->find("frames")->number, 0) << zone;
+    EXPECT_EQ(z->find("recall")->number, 1.0) << zone;
+    EXPECT_EQ(z->find("precision")->number, 1.0) << zone;
+  }
+  EXPECT_EQ(per_zone->find("(none)"), nullptr);
+  EXPECT_EQ(zones->find("min_recall")->number, 1.0);
+  ASSERT_NE(zones->find("min_recall_zone"), nullptr);
+  EXPECT_FALSE(zones->find("min_recall_zone")->string.empty());
+  // The gaze split by true eye pitch, next to by_source, with p95 in both.
+  const auto* gaze = v.find("gaze");
+  for (const char* k : {"frames", "mean_deg", "median_deg", "p90_deg", "p95_deg"})
+    EXPECT_NE(gaze->find(k), nullptr) << k;
+  ASSERT_NE(gaze->find("by_source")->find("eyes"), nullptr);
+  EXPECT_NE(gaze->find("by_source")->find("eyes")->find("p95_deg"), nullptr);
+  const auto* vertical = gaze->find("by_vertical");
+  ASSERT_TRUE(vertical && vertical->is_object());
+  double split = 0;
+  for (const char* dir : {"down", "level", "up"}) {
+    const auto* d = vertical->find(dir);
+    ASSERT_NE(d, nullptr) << dir;
+    for (const char* k : {"frames", "mean_deg", "median_deg", "p90_deg", "p95_deg"})
+      EXPECT_NE(d->find(k), nullptr) << dir << " " << k;
+    split += d->find("frames")->number;
+  }
+  EXPECT_EQ(split, gaze->find("frames")->number);  // every scored frame has a true eye pitch
   EXPECT_EQ(v.find("frames")->find("after_init")->number, 393);
 }
 
@@ -276,6 +308,9 @@ TEST(EvalCli, PrintsTableAndWritesJson) {
   EXPECT_NE(out.find("[45,90]"), std::string::npos) << out;
   EXPECT_NE(out.find("gaze direction error"), std::string::npos) << out;
   EXPECT_NE(out.find("eyes open and a true zone"), std::string::npos) << out;
+  EXPECT_NE(out.find("  recall  road_center "), std::string::npos) << out;
+  EXPECT_NE(out.find("precision 100.0%"), std::string::npos) << out;
+  EXPECT_NE(out.find("  pitch level mean"), std::string::npos) << out;
   EXPECT_NE(out.find("off_road_glance"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(f.out / "eval.json"));
 }

@@ -1,7 +1,8 @@
 // The scenarios that existed before facial expressions render, for seed 1, exactly the pixels
 // they rendered before (hashes recorded at commit 4163227, before expressions were added):
 // their random streams and their rigid mesh are untouched. `talking` with the expressions
-// off renders `driving`'s pixels.
+// off renders `driving`'s pixels. The lids follow the eyes since; with that off (and the default
+// eyes) the eyes render as they did.
 #include <cstdint>
 #include <cstdio>
 
@@ -63,6 +64,7 @@ void expect_unchanged(bool photo) {
       o.height = 520;
       o.focal_px = 700;
       o.face_photo = photo ? "" : "procedural";
+      o.lids_follow_eyes = false;
       ASSERT_TRUE(Simulator::Create(o, &sim).ok());
       ASSERT_EQ(sim->head().photo_textured(), photo);
     }
