@@ -27,7 +27,7 @@ const char* const kUsage =
     "DIR/out/report.html (`gazeflow report`). DIR defaults to ./gazeflow-demo.\n"
     "Scenarios (full lengths; the demo renders --seconds of them):\n"
     "yaw_sweep (12 s), pitch_roll (12 s), driving (30 s), night (30 s), fast (10 s),\n"
-    "talking (30 s), pitch_wide (15 s), sweep_repeat (30 s).\n";
+    "talking (30 s), pitch_wide (15 s), sweep_repeat (30 s), drowsy (30 s).\n";
 
 int run_demo(int argc, char** argv) {
   Args args({"dir", "scenario", "seconds", "seed", "backend", "pose"}, {});

@@ -47,4 +47,29 @@ double blink_closure(const std::vector<Blink>& blinks, double t) {
   return c;
 }
 
+double long_closure(const std::vector<Closure>& closures, double t) {
+  double c = 0;
+  for (const auto& k : closures) {
+    if (t < k.t0 || t > k.end()) continue;
+    const double u = t - k.t0;
+    double v;
+    if (u < k.closing) v = min_jerk(u / k.closing);
+    else if (u < k.closing + k.hold) v = 1;
+    else v = 1 - min_jerk((u - k.closing - k.hold) / k.opening);
+    c = std::max(c, v);
+  }
+  return c;
+}
+
+double nod_pitch(const std::vector<Closure>& closures, double t) {
+  double p = 0;
+  for (const auto& k : closures) {
+    if (k.nod_deg == 0 || t < k.t0 || t > k.end()) continue;
+    const double u = t - k.t0, sink = k.closing + k.hold, back = 0.6 * k.opening;
+    if (u < sink) p += k.nod_deg * min_jerk(u / sink);
+    else if (u < sink + back) p += k.nod_deg * (1 - min_jerk((u - sink) / back));
+  }
+  return p;
+}
+
 }  // namespace gazeflow

@@ -47,4 +47,18 @@ struct Blink {
 // Lid closure in [0, 1] at t: a fast closing (35 %) then a slower opening.
 double blink_closure(const std::vector<Blink>& blinks, double t);
 
+// A drowsy driver's long closure (a microsleep, or sleep when it lasts): the lids close in
+// `closing` s, stay shut `hold` s and open in `opening` s. Meanwhile the head may sink by
+// `nod_deg` of pitch (the chin drops slowly while asleep) and jerks back as the eyes open.
+struct Closure {
+  double t0 = 0, closing = 0.3, hold = 1.5, opening = 0.4;
+  double nod_deg = 0;
+  double end() const { return t0 + closing + hold + opening; }
+};
+// Lid closure in [0, 1] at t over all closures.
+double long_closure(const std::vector<Closure>& closures, double t);
+// Extra head pitch (degrees, positive = down) at t from the closures' nods: a slow sink over
+// the hold, back in the first 60 % of the opening.
+double nod_pitch(const std::vector<Closure>& closures, double t);
+
 }  // namespace gazeflow

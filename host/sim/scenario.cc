@@ -69,6 +69,12 @@ Status Scenario::Create(const SimOptions& o, const std::vector<Zone>& zones,
       std::mt19937 face_rng(seq);
       sc->add_phone_call(sc->duration_, &face_rng);
     }
+  } else if (n == "drowsy") {
+    // `driving`'s head and gaze for the same seed; the drowsiness has its own stream.
+    sc->build_driving(o.seconds > 0 ? o.seconds : 30, false, zones, &rng);
+    std::seed_seq seq{o.seed, 0xD205u};
+    std::mt19937 drowsy_rng(seq);
+    sc->add_drowsiness(sc->duration_, &drowsy_rng);
   } else if (n == "soak") {
     sc->build_soak(o.seconds > 0 ? o.seconds : 3600, o.fps, zones, &rng);
   } else {
@@ -191,6 +197,36 @@ void Scenario::build_sweeps(const std::string& name, double seconds, std::mt1993
   add_sway(0.3, rng);
   add_blinks(0.25, seconds, 0.0, rng);
   sun_ = Track(0.2);
+}
+
+void Scenario::add_drowsiness(double seconds, std::mt19937* rng) {
+  // A tired driver (REALISM.md "drowsiness"): three long closures (a microsleep of about
+  // 1.4 s, one of about 2.2 s with the head sinking, one of about 3.4 s with a deeper nod,
+  // each reopening with the head jerking back), slow long blinks, and a spell of heavy lids.
+  const double span = seconds - kFrontal;
+  const double at[3] = {0.28, 0.55, 0.8}, hold_lo[3] = {1.2, 2.0, 3.2}, hold_hi[3] = {1.6, 2.4, 3.6};
+  const double nod_lo[3] = {0, 12, 18}, nod_hi[3] = {0, 16, 24};
+  for (int k = 0; k < 3; ++k) {
+    Closure c;
+    c.t0 = kFrontal + span * (at[k] + uniform(rng, -0.03, 0.03));
+    c.closing = uniform(rng, 0.25, 0.4);
+    c.hold = uniform(rng, hold_lo[k], hold_hi[k]);
+    c.opening = uniform(rng, 0.3, 0.5);
+    c.nod_deg = uniform(rng, nod_lo[k], nod_hi[k]);
+    if (c.end() + 0.5 < seconds) closures_.push_back(c);
+  }
+  std::exponential_distribution<double> gap(0.12);
+  for (double t = kFrontal + gap(*rng); t < seconds - 1.0; t += 0.8 + gap(*rng)) {
+    Blink b;
+    b.t0 = t;
+    b.duration = uniform(rng, 0.45, 0.8);
+    bool clear = true;  // not inside a long closure
+    for (const Closure& c : closures_) clear = clear && (b.t0 + b.duration < c.t0 || b.t0 > c.end());
+    if (clear) blinks_.push_back(b);
+  }
+  const double heavy = kFrontal + span * uniform(rng, 0.38, 0.44);
+  open_.move(heavy, 1.0, uniform(rng, 0.6, 0.7));
+  open_.move(heavy + uniform(rng, 2.5, 3.5), 0.8, 1.0);
 }
 
 void Scenario::add_phone_call(double seconds, std::mt19937* rng) {
@@ -486,7 +522,7 @@ SceneState Scenario::at(double t) const {
   SceneState s;
   const double fade = std::clamp((t - kFrontal) / 1.0, 0.0, 1.0);  // sway after the start
   s.head.yaw_deg = yaw_.at(t) + fade * sway_[3].at(t);
-  s.head.pitch_deg = pitch_.at(t) + fade * sway_[4].at(t);
+  s.head.pitch_deg = pitch_.at(t) + fade * sway_[4].at(t) + nod_pitch(closures_, t);
   s.head.roll_deg = roll_.at(t) + fade * sway_[5].at(t);
   s.head_t = cv::Vec3d(tx_.at(t) + fade * sway_[0].at(t), ty_.at(t) + fade * sway_[1].at(t),
                        tz_.at(t) + fade * sway_[2].at(t));
@@ -502,7 +538,8 @@ SceneState Scenario::at(double t) const {
     s.eye_yaw_deg = eye_yaw_.at(t);
     s.eye_pitch_deg = eye_pitch_.at(t);
   }
-  s.eye_open = std::clamp(open_.at(t) * (1 - blink_closure(blinks_, t)), 0.0, 1.0);
+  s.eye_open = std::clamp(
+      open_.at(t) * (1 - std::max(blink_closure(blinks_, t), long_closure(closures_, t))), 0.0, 1.0);
   for (const auto& h : hands_) {
     if (t < h.t0 || t > h.t0 + h.duration + h.hold) continue;
     double u, rest = 0;  // rest: weight of the tremor while the hand rests

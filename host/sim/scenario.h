@@ -8,6 +8,9 @@
 //                 head-eye coordination, saccades, blinks, head translation, sunlight (30 s)
 //   night         driving in very low light, headlight flashes, hands over the face,
 //                 drowsy half-closed eyes (30 s)
+//   drowsy        driving (the same head and gaze for the same seed) by a tired driver: long
+//                 closures of ~1.4, ~2.2 and ~3.4 s, the longer two with the head nodding,
+//                 slow long blinks, a spell of heavy lids (30 s)
 //   fast          head turns up to 200 deg/s (10 s)
 //   talking       driving (the same head, gaze and light for the same seed) on a phone call:
 //                 talking spells (jaw at 3-6 syllables/s), smiles, raised brows (30 s)
@@ -110,6 +113,7 @@ class Scenario {
   // tremor) and leaves in duration / 2.
   void add_hand_hold(double t0, double duration, double hold, std::mt19937* rng);
   void add_phone_call(double seconds, std::mt19937* rng);
+  void add_drowsiness(double seconds, std::mt19937* rng);
 
   double duration_ = 12, brightness_ = 80, exposure_ms_ = 8;
   cv::Vec3d head0_{0, 0, 750}, gaze_origin_{0, 0, 0}, sun_dir_{0.6, -0.5, -0.62};
@@ -118,6 +122,7 @@ class Scenario {
   Track gaze_yaw_, gaze_pitch_, eye_yaw_, eye_pitch_, open_{1.0};
   Wobble sway_[6];  // x, y, z mm; yaw, pitch, roll deg
   std::vector<Blink> blinks_;
+  std::vector<Closure> closures_;
   struct HandPass {
     double t0, duration;
     cv::Vec3d from, via, to;

@@ -11,7 +11,7 @@ namespace gazeflow {
 const std::vector<std::string>& sim_scenario_names() {
   static const std::vector<std::string> names = {"yaw_sweep", "pitch_roll", "driving", "night",
                                                  "fast",      "talking",    "pitch_wide",
-                                                 "sweep_repeat"};
+                                                 "sweep_repeat", "drowsy"};
   return names;
 }
 

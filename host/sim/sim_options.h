@@ -12,7 +12,7 @@
 namespace gazeflow {
 
 struct SimOptions {
-  // Scenario: yaw_sweep, pitch_roll, driving, night, fast, talking, pitch_wide, sweep_repeat,
+  // Scenario: yaw_sweep, pitch_roll, driving, night, fast, talking, pitch_wide, sweep_repeat, drowsy,
   // or the hour-long soak (see scenario.h).
   std::string scenario = "driving";
   double seconds = 0;     // session length; 0 = the scenario's default

@@ -44,5 +44,42 @@ TEST(GazeAccuracy, HoodedEyesZones) {
   EXPECT_LT(r.report.gaze.error_deg.median, 3.4);     // 2.31 deg
 }
 
+// drowsy: the eyes stay shut for ~1.7 s and ~2.6 s in the first 22 s (truth eye_open < 0.5).
+// After each long closure the eyes are measured again within 0.3 s of their reopening, and
+// frames with the lids shut (truth eye_open < 0.05) are rarely measured as open eyes.
+TEST(GazeAccuracy, EyesMeasuredAgainAfterEachLongClosure) {
+  SimOptions so;
+  so.scenario = "drowsy";
+  so.seconds = 30;
+  const E2eRun r = run_frames(so, 0, 660);
+  ASSERT_EQ(r.poses.size(), r.truth.size());
+  const int fps = 30, min_run = fps, reach = fps * 3 / 10;
+  int closures = 0, shut_as_eyes = 0, shut = 0;  // frames with the lids shut
+  for (size_t i = 0; i < r.truth.size();) {
+    if (r.truth[i].eye_open >= 0.5) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < r.truth.size() && r.truth[j].eye_open < 0.5) ++j;
+    for (size_t k = i; k < j; ++k) {
+      if (r.truth[k].eye_open >= 0.05) continue;
+      ++shut;
+      shut_as_eyes += r.poses[k].gaze_source == "eyes";
+    }
+    if (static_cast<int>(j - i) >= min_run && j < r.truth.size()) {
+      ++closures;
+      bool measured = false;
+      for (size_t k = j; k < std::min(r.truth.size(), j + reach) && !measured; ++k)
+        measured = r.poses[k].gaze_source == "eyes";
+      EXPECT_TRUE(measured) << "closure of frames " << i << "-" << j - 1;
+    }
+    i = j;
+  }
+  EXPECT_EQ(closures, 2);
+  std::printf("lids shut: %d frames, %d of them measured as open eyes\n", shut, shut_as_eyes);
+  EXPECT_LE(shut_as_eyes, shut * 12 / 100) << shut_as_eyes << " of " << shut;  // 10 of 128
+}
+
 }  // namespace
 }  // namespace gazeflow::e2e

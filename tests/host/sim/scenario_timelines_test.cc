@@ -1,7 +1,8 @@
 // Scenario time lines: `talking` talks in spells at syllable rate, smiles and raises its
 // brows after a neutral start, with driving's head motion; `pitch_wide` reaches +-45 pitch
 // and the yaw-pitch corners; `sweep_repeat` sweeps three times with frontal holds; the
-// expression scale; the older scenarios have no expressions at all.
+// expression scale; the older scenarios have no expressions at all; `drowsy` closes the eyes
+// for long, nodding, over driving's head.
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -183,6 +184,34 @@ TEST(SimPitchWide, PitchesFortyFiveDownThenUpThenTheFourYawPitchCorners) {
   const YawPitchRoll end = sc->at(sc->duration_s() - 0.05).head;
   EXPECT_LT(std::abs(end.yaw_deg), 1.5);
   EXPECT_LT(std::abs(end.pitch_deg), 1.5);
+}
+
+TEST(SimDrowsy, ThreeLongClosuresTwoWithNodsOverDrivingsHead) {
+  const auto sc = make("drowsy");
+  const auto drive = make("driving");
+  ASSERT_DOUBLE_EQ(sc->duration_s(), 30);
+  // Closures: runs with the eyes nearly shut (< 0.1), joined across 0.1 s.
+  const auto shut = intervals_above([&](double t) { return 1 - sc->at(t).eye_open; }, 0,
+                                    sc->duration_s(), 0.9, 0.1);
+  std::vector<std::pair<double, double>> long_ones;
+  for (const auto& iv : shut)
+    if (iv.second - iv.first >= 1.0) long_ones.push_back(iv);
+  ASSERT_EQ(long_ones.size(), 3u);
+  EXPECT_NEAR(long_ones[0].second - long_ones[0].first, 1.4, 0.35);
+  EXPECT_NEAR(long_ones[1].second - long_ones[1].first, 2.2, 0.35);
+  EXPECT_NEAR(long_ones[2].second - long_ones[2].first, 3.4, 0.35);
+  // The head sinks during the two longer ones (the nod is added to driving's pitch) and is
+  // back within half a second of the eyes opening; yaw is driving's throughout.
+  for (int k = 1; k < 3; ++k) {
+    const double end = long_ones[k].second;
+    double nod = 0;
+    for (double t = long_ones[k].first; t <= end; t += 0.01)
+      nod = std::max(nod, sc->at(t).head.pitch_deg - drive->at(t).head.pitch_deg);
+    EXPECT_GT(nod, 10) << k;
+    EXPECT_NEAR(sc->at(end + 0.5).head.pitch_deg, drive->at(end + 0.5).head.pitch_deg, 0.5) << k;
+  }
+  for (double t = 0; t < sc->duration_s(); t += 0.05)
+    ASSERT_DOUBLE_EQ(sc->at(t).head.yaw_deg, drive->at(t).head.yaw_deg) << t;
 }
 
 TEST(SimSweepRepeat, ThreeFullYawSweepsWithFrontalHoldsBetween) {
