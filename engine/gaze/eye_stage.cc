@@ -138,14 +138,8 @@ Status EyeStage::init(const StereoFrame& frame, FaceModel* model, NccKernel& ncc
       bool both = true;
       for (Camera cam : {Camera::kRight, Camera::kLeft}) {
         const int c = static_cast<int>(cam);
-        IrisFit f;
-        cv::Point2d guess = px[c];
-        for (int pass = 0; pass < options_.iris_passes + 1; ++pass) {
-          const IrisFit g = fit_iris(*images[c], guess, iris_px(cam, X.X), options_.iris);
-          if (!g.ok) break;
-          f = g;
-          guess = g.centre;
-        }
+        const IrisFit f = fit_iris_refined(*images[c], px[c], iris_px(cam, X.X),
+                                           options_.iris_passes + 1, options_.iris);
         both = both && f.ok;
         iris[c] = f.centre;
       }
@@ -302,16 +296,10 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
   if (options_.use_iris)
     for (Obs& o : obs) {
       const double R = iris_px(o.cam, pose.apply(eye_[o.eye].pupil));
-      IrisFit f;
       // From the prediction, not from the pupil: a small or low-contrast pupil's fit can
       // land on a lash line, the limbus' circle cannot.
-      cv::Point2d guess = o.predicted;
-      for (int pass = 0; pass < options_.iris_passes; ++pass) {
-        const IrisFit g = fit_iris(*images[static_cast<int>(o.cam)], guess, R, options_.iris);
-        if (!g.ok) break;
-        f = g;
-        guess = g.centre;
-      }
+      const IrisFit f = fit_iris_refined(*images[static_cast<int>(o.cam)], o.predicted, R,
+                                         options_.iris_passes, options_.iris);
       if (!f.ok || cv::norm(f.centre - o.model_px) > options_.max_pupil_offset * o.ap_px) continue;
       o.iris_ok = true;
       // Pupil and limbus are concentric: where both are found and agree, their mean (each

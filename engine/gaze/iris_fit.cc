@@ -11,6 +11,8 @@ namespace gazeflow {
 namespace {
 
 // Bilinear sample of a CV_32F image at (x, y), pixel centres at integers; clamps inside.
+// (OpenCV samples rectangles, not single points; the simulator's samplers live in host/,
+// which the engine may not use.)
 float sample(const cv::Mat& m, double x, double y) {
   x = std::clamp(x, 0.0, m.cols - 1.001);
   y = std::clamp(y, 0.0, m.rows - 1.001);
@@ -172,6 +174,18 @@ IrisFit fit_iris(const cv::Mat& gray, cv::Point2d guess, double R, const IrisFit
   fit.centre = best.c;
   fit.radius_px = best.r;
   return fit;
+}
+
+IrisFit fit_iris_refined(const cv::Mat& gray, cv::Point2d guess, double radius_px, int passes,
+                         const IrisFitOptions& options) {
+  IrisFit f;
+  for (int pass = 0; pass < passes; ++pass) {
+    const IrisFit g = fit_iris(gray, guess, radius_px, options);
+    if (!g.ok) break;
+    f = g;
+    guess = g.centre;
+  }
+  return f;
 }
 
 }  // namespace gazeflow

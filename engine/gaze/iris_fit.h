@@ -44,5 +44,9 @@ struct IrisFit {
 // Fits the iris of `gray` (CV_8UC1) near `guess` whose radius is about `radius_px`.
 IrisFit fit_iris(const cv::Mat& gray, cv::Point2d guess, double radius_px,
                  const IrisFitOptions& options = {});
+// fit_iris, then again from each fitted centre, `passes` fits in all (the rays of a guess
+// off the centre meet the limbus obliquely); the last fit that succeeded.
+IrisFit fit_iris_refined(const cv::Mat& gray, cv::Point2d guess, double radius_px, int passes,
+                         const IrisFitOptions& options = {});
 
 }  // namespace gazeflow

@@ -49,7 +49,8 @@ Status SimOptions::Check() const {
     return bad("exposure must be in [0, frame period] ms");
   if (!(aperture_mm >= 0 && aperture_mm <= 50)) return bad("aperture must be in [0, 50] mm");
   if (!(focus_mm >= 0 && focus_mm <= 100000)) return bad("focus distance must be >= 0 mm");
-  if (EyeAppearance look; !eye_appearance(eyes, &look).ok()) return eye_appearance(eyes, &look);
+  EyeAppearance look;
+  if (Status s = eye_appearance(eyes, &look); !s.ok()) return s;
   if (!(marker_radius_mm > 0 && marker_radius_mm < 50))
     return bad("marker radius must be in (0, 50) mm");
   return Status::Ok();
