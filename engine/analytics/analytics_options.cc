@@ -40,6 +40,54 @@ Status AnalyticsOptions::Check() const {
     return Status::Error("prc_min_coverage must be in (0, 1]");
   if (!(closed_below > 0 && closed_below <= 1))
     return Status::Error("closed_below must be in (0, 1]");
+  return CheckFatigue();
+}
+
+Status AnalyticsOptions::CheckFatigue() const {
+  struct Positive {
+    const char* name;
+    double value;
+  };
+  for (const Positive& p : {Positive{"perclos_window_s", perclos_window_s},
+                            Positive{"long_blink_s", long_blink_s},
+                            Positive{"microsleep_s", microsleep_s},
+                            Positive{"sleep_s", sleep_s},
+                            Positive{"nod_drop_deg", nod_drop_deg},
+                            Positive{"nod_baseline_s", nod_baseline_s},
+                            Positive{"unresponsive_s", unresponsive_s},
+                            Positive{"still_head_deg", still_head_deg},
+                            Positive{"still_eye_deg", still_eye_deg},
+                            Positive{"lost_drop_deg", lost_drop_deg},
+                            Positive{"lost_drop_s", lost_drop_s}})
+    if (!(p.value > 0) || !std::isfinite(p.value))
+      return Status::Error(std::string(p.name) + " must be a positive number");
+  struct NonNegative {
+    const char* name;
+    double value;
+  };
+  for (const NonNegative& p : {NonNegative{"closure_gap_s", closure_gap_s},
+                               NonNegative{"still_smooth_s", still_smooth_s},
+                               NonNegative{"drowsy_hold_s", drowsy_hold_s}})
+    if (!(p.value >= 0) || !std::isfinite(p.value))
+      return Status::Error(std::string(p.name) + " must be >= 0");
+  if (!(perclos_min_coverage > 0 && perclos_min_coverage <= 1))
+    return Status::Error("perclos_min_coverage must be in (0, 1]");
+  if (!(perclos_high >= 0 && perclos_high <= 1))
+    return Status::Error("perclos_high must be a fraction in [0, 1]");
+  if (!(open_below > 0 && open_below < closed_at && closed_at <= shut_at && shut_at <= 1))
+    return Status::Error("closure levels must satisfy 0 < open_below < closed_at <= shut_at <= 1");
+  if (!(closure_bridge_above >= open_below && closure_bridge_above <= closed_at))
+    return Status::Error("closure_bridge_above must lie in [open_below, closed_at]");
+  if (!(long_blink_s < microsleep_s))
+    return Status::Error("long_blink_s must be shorter than microsleep_s");
+  if (!(microsleep_s < sleep_s)) return Status::Error("microsleep_s must be shorter than sleep_s");
+  if (!(closure_gap_s < microsleep_s))
+    return Status::Error("closure_gap_s must be shorter than microsleep_s");
+  if (!(nod_closed_share > 0 && nod_closed_share <= 1))
+    return Status::Error("nod_closed_share must be in (0, 1]");
+  if (unresponsive_levels < 1) return Status::Error("unresponsive_levels must be >= 1");
+  if (!(still_smooth_s < unresponsive_s))
+    return Status::Error("still_smooth_s must be shorter than unresponsive_s");
   return Status::Ok();
 }
 

@@ -28,6 +28,7 @@ DistractionMonitor::DistractionMonitor(const AnalyticsOptions& options,
       time_sharing_(event_kind::kVisualTimeSharing, true),
       prc_low_(event_kind::kPrcLow, false),
       prc_high_(event_kind::kPrcHigh, true),
+      fatigue_(options, tasks_),
       task_frames_(tasks_.size()) {}
 
 Status DistractionMonitor::add(const GazeSample& s, std::vector<Event>* completed,
@@ -56,7 +57,9 @@ Status DistractionMonitor::add(const GazeSample& s, std::vector<Event>* complete
   std::vector<Glance> closed;
   glances_.add(s, p, &closed);
   closed_glances(closed, p, &done, &crossed);
+  bool distracted = false;  // for the driver state
   if (const std::optional<Glance> g = glances_.open(p)) {
+    distracted = !options_.is_road(g->zone) && reaches(g->duration_s(), options_.off_road_glance_s);
     if (options_.is_road(g->zone)) {
       long_distraction_.road(p, &done);
     } else {
@@ -85,6 +88,14 @@ Status DistractionMonitor::add(const GazeSample& s, std::vector<Event>* complete
   prc_low_.update(s, p, prc < options_.prc_low, prc, &done, &crossed);
   prc_high_.update(s, p, prc > options_.prc_high, prc, &done, &crossed);
 
+  const bool is_distracted = distracted || long_distraction_.reported();
+  if (options_.fatigue) {
+    fatigue_.add(s, p, &done, &crossed);
+    state_ = fatigue_.state(is_distracted);
+  } else {
+    state_ = !s.face ? DriverState::kUnknown
+             : is_distracted ? DriverState::kDistracted : DriverState::kAlert;
+  }
   count(done, completed);
   if (onsets) onsets->insert(onsets->end(), crossed.begin(), crossed.end());
   return Status::Ok();
@@ -117,6 +128,7 @@ void DistractionMonitor::finish(std::vector<Event>* completed) {
   time_sharing_.finish(p, &done);
   prc_low_.finish(p, &done);
   prc_high_.finish(p, &done);
+  if (options_.fatigue) fatigue_.finish(&done);
   count(done, completed);
 }
 
@@ -142,8 +154,11 @@ SessionStatistics DistractionMonitor::statistics() const {
   st.closed_s = blinks_.closed_s(p);
   st.zones = zone_statistics(glances, -INFINITY, INFINITY, st.valid_s / 60);
   st.event_counts = event_counts_;
-  for (size_t i = 0; i < tasks_.size(); ++i)
+  st.fatigue = fatigue_.statistics();
+  for (size_t i = 0; i < tasks_.size(); ++i) {
     st.tasks.push_back(task_statistics(tasks_[i], task_frames_[i], glances, options_, p));
+    st.tasks.back().fatigue = fatigue_.task_statistics(i);
+  }
   return st;
 }
 

@@ -9,7 +9,9 @@
 #include "base/status.h"
 #include "engine/analytics/analytics_options.h"
 #include "engine/analytics/blink_tracker.h"
+#include "engine/analytics/driver_state.h"
 #include "engine/analytics/event.h"
+#include "engine/analytics/fatigue_monitor.h"
 #include "engine/analytics/frame_period.h"
 #include "engine/analytics/gaze_sample.h"
 #include "engine/analytics/glance_tracker.h"
@@ -31,7 +33,8 @@ class DistractionMonitor {
   // Feeds the next sample. Appends the events it completes to `completed` and the
   // thresholds it crosses to `onsets` (end_frame -1, value so far); either may be null.
   // Events completed at one sample come as blink, eyes_closed, off_road_glance,
-  // long_distraction, visual_time_sharing, prc_low, prc_high. Fails, changing nothing, on a
+  // long_distraction, visual_time_sharing, prc_low, prc_high, then the fatigue kinds
+  // (microsleep, sleep, nod, unresponsive, perclos_high). Fails, changing nothing, on a
   // non-finite time, a time or frame not after the previous sample's, or after finish().
   Status add(const GazeSample& s, std::vector<Event>* completed, std::vector<Event>* onsets);
   // End of the session: closes the open glance, closure and events at their last frame.
@@ -39,6 +42,9 @@ class DistractionMonitor {
   void finish(std::vector<Event>* completed);
   // The statistics so far; an open glance or closure counts up to the last sample.
   SessionStatistics statistics() const;
+  // The driver's state after the last sample (docs/analytics.md "Driver state"); unknown
+  // before the first.
+  DriverState state() const { return state_; }
 
  private:
   DistractionMonitor(const AnalyticsOptions& options, std::vector<TaskInterval> tasks);
@@ -55,6 +61,8 @@ class DistractionMonitor {
   OffRoadWindow off_road_window_;
   PrcWindow prc_window_;
   IntervalEvent time_sharing_, prc_low_, prc_high_;
+  FatigueMonitor fatigue_;
+  DriverState state_ = DriverState::kUnknown;
 
   FrameCounts session_;
   std::vector<FrameCounts> task_frames_;  // per task, interval tasks only

@@ -15,8 +15,10 @@ struct Event {
   double end_s = NAN;  // time of end_frame + one frame period; NaN in an onset
   std::string kind;    // one of event_kind
   std::string zone;    // the zone of an off_road_glance, else ""
-  // Seconds (blink, eyes_closed, off_road_glance, long_distraction), cumulative off-road
-  // seconds (visual_time_sharing) or a PRC fraction (prc_low, prc_high); in an onset, so far.
+  // Seconds (blink, eyes_closed, off_road_glance, long_distraction, microsleep, sleep,
+  // unresponsive), cumulative off-road seconds (visual_time_sharing), a PRC fraction
+  // (prc_low, prc_high), a PERCLOS fraction (perclos_high) or degrees of head drop (nod);
+  // in an onset, so far.
   double value = NAN;
 
   double duration_s() const { return end_s - start_s; }
@@ -30,10 +32,16 @@ inline constexpr const char* kLongDistraction = "long_distraction";
 inline constexpr const char* kVisualTimeSharing = "visual_time_sharing";
 inline constexpr const char* kPrcLow = "prc_low";
 inline constexpr const char* kPrcHigh = "prc_high";
+// Fatigue (docs/analytics.md "Fatigue").
+inline constexpr const char* kMicrosleep = "microsleep";
+inline constexpr const char* kSleep = "sleep";
+inline constexpr const char* kNod = "nod";
+inline constexpr const char* kUnresponsive = "unresponsive";
+inline constexpr const char* kPerclosHigh = "perclos_high";
 // Every kind, in the order events completed at one sample are reported.
-inline constexpr const char* kAll[] = {kBlink,           kEyesClosed,        kOffRoadGlance,
-                                       kLongDistraction, kVisualTimeSharing, kPrcLow,
-                                       kPrcHigh};
+inline constexpr const char* kAll[] = {
+    kBlink,  kEyesClosed, kOffRoadGlance, kLongDistraction, kVisualTimeSharing, kPrcLow,
+    kPrcHigh, kMicrosleep, kSleep,        kNod,             kUnresponsive,      kPerclosHigh};
 }  // namespace event_kind
 
 inline constexpr const char* kEventsCsvHeader =

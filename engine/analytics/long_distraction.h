@@ -22,6 +22,8 @@ class LongDistraction {
   // later) within the gap after it, so the event completes without waiting for that glance.
   void idle(double next_start_s, double period_s, std::vector<Event>* completed);
   void finish(double period_s, std::vector<Event>* completed) { road(period_s, completed); }
+  // A chain is open and has reached the threshold (its onset was reported).
+  bool reported() const { return active_ && onset_fired_; }
 
  private:
   double end_s(double period_s) const { return last_s_ + period_s; }

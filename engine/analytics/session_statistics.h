@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/analytics/analytics_options.h"
+#include "engine/analytics/fatigue_statistics.h"
 #include "engine/analytics/glance_tracker.h"
 #include "engine/analytics/task_timeline.h"
 
@@ -34,6 +35,7 @@ struct TaskStats {
   // From start_s to the first dwell frame on reaction_zone at or after start_s; NaN if never.
   double reaction_s = NAN;
   std::string reaction_zone;
+  FatigueStatistics fatigue;  // over the same frames; no minutes or episodes
 };
 
 struct SessionStatistics {
@@ -48,6 +50,7 @@ struct SessionStatistics {
   std::vector<ZoneStats> zones;        // zones with glances, by name
   std::map<std::string, int> event_counts;  // completed events by kind
   std::vector<TaskStats> tasks;        // in timeline order
+  FatigueStatistics fatigue;           // docs/analytics.md "Fatigue"
 };
 
 // Frames of the session or of a task interval.

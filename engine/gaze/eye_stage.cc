@@ -8,6 +8,7 @@
 
 #include "engine/gaze/eye_geometry.h"
 #include "engine/gaze/iris_fit.h"
+#include "engine/gaze/lid_aperture.h"
 #include "engine/gaze/pupil_fit.h"
 #include "engine/geometry/projection.h"
 #include "engine/geometry/triangulation.h"
@@ -16,6 +17,13 @@ namespace gazeflow {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr const char* kEyeNames[2] = {"eye_right", "eye_left"};
+// Below this vertical foreshortening (a view nearly along the face's up axis) the aperture
+// is not scaled further.
+constexpr double kMinForeshortening = 0.1;
+// The lower lid's learned position below the eye's head-fixed point: range and resolution
+// in iris radii.
+constexpr double kLowerLidRange[2] = {-1.0, 3.0};
+constexpr double kLowerLidResolution = 0.01;
 
 double angle_deg(const cv::Vec3d& a, const cv::Vec3d& b) {
   return std::atan2(cv::norm(a.cross(b)), a.dot(b)) / kDeg;
@@ -42,7 +50,12 @@ Status EyeStage::Create(const StereoRig& rig, const GazeOptions& options,
 }
 
 EyeStage::EyeStage(const StereoRig& rig, const GazeOptions& options)
-    : rig_(rig), options_(options), ocular_(options.ocular) {}
+    : rig_(rig),
+      options_(options),
+      ocular_(options.ocular),
+      lid_closure_{LidClosure(options.closure), LidClosure(options.closure)},
+      lower_lid_{ValueHistogram(kLowerLidRange[0], kLowerLidRange[1], kLowerLidResolution),
+                 ValueHistogram(kLowerLidRange[0], kLowerLidRange[1], kLowerLidResolution)} {}
 
 int EyeStage::eyes() const { return eye_[0].present + eye_[1].present; }
 
@@ -389,6 +402,47 @@ Status EyeStage::measure(const StereoFrame& frame, const Pose& pose, std::span<c
     out->zone = find_zone(options_.zones, out->ray);  // eq. 6.16 with the zone sizes
   }
   if (out->zone >= 0) out->zone_name = options_.zones[out->zone].name;
+  // Lid closure (docs/gaze.md "Lid closure"): each camera's aperture at the iris' column and
+  // the eye's head-fixed height, in iris radii and undone of the view's vertical
+  // foreshortening (a head pitched towards or away from the camera), averaged per eye.
+  if (options_.measure_lids) {
+    double sum[2] = {0, 0};
+    int n[2] = {0, 0};
+    const cv::Vec3d up = pose.R * cv::Vec3d(0, -1, 0);  // the face's up, model y is down
+    for (const Obs& o : obs) {
+      const cv::Vec3d X = pose.apply(eye_[o.eye].pupil);
+      const double R = iris_px(o.cam, X);
+      // A fitted pupil is a disc: its radius is twice its horizontal spread. Only a round
+      // one: the fit of a shut eye is the flat lash band, with the lower lid right below.
+      // Without one, the lower margin is held where it was measured (it barely moves).
+      const bool round = o.fit_ok && o.sigma_u > 0 && o.sigma_v / o.sigma_u > options_.closed_fraction;
+      const cv::Vec3d view = cv::normalize(X - camera_centre(rig_, o.cam));
+      const double c = up.dot(view);
+      const double fore = std::sqrt(std::max(kMinForeshortening, 1 - c * c));
+      ValueHistogram& lower = lower_lid_[o.eye];
+      const bool held = !round && lower.total() >= options_.lower_lid_min_samples;
+      const LidAperture a = measure_lid_aperture(
+          *images[static_cast<int>(o.cam)], {o.centre.x, o.model_px.y}, R, options_.lids,
+          round ? o.centre.y + 2 * o.sigma_u : NAN,
+          held ? o.model_px.y + lower.quantile(0.5) * R * fore : NAN);
+      if (!a.ok) continue;
+      if (round) lower.add(a.lower_px / (R * fore));
+      sum[o.eye] += a.aperture_px / (R * fore);
+      ++n[o.eye];
+    }
+    const double pitch = out->source == GazeSource::kEyes || out->source == GazeSource::kHeld
+                             ? out->eye_pitch_deg : NAN;
+    double total = 0;
+    int eyes = 0;
+    for (int s = 0; s < 2; ++s) {
+      if (n[s] == 0) continue;
+      const double a = sum[s] / n[s];
+      lid_closure_[s].add(a, pitch);
+      out->closure[s] = lid_closure_[s].closure(a, pitch);
+      if (!std::isnan(out->closure[s])) total += out->closure[s], ++eyes;
+    }
+    if (eyes > 0) out->closure_combined = total / eyes;
+  }
   ocular_.add_frame(out->source == GazeSource::kEyes ? rays : std::vector<EyeRay>{}, pose.R,
                     options_.zones, out->zone, out->ray.origin);
   return Status::Ok();

@@ -13,6 +13,8 @@
 #include "engine/gaze/eye_locator.h"
 #include "engine/gaze/gaze_options.h"
 #include "engine/gaze/gaze_result.h"
+#include "engine/gaze/lid_closure.h"
+#include "engine/gaze/value_histogram.h"
 #include "engine/gaze/ocular_calibration.h"
 #include "engine/geometry/stereo_rig.h"
 #include "engine/model/face_model.h"
@@ -74,6 +76,11 @@ class EyeStage {
   std::unique_ptr<EyeLocator> locator_;
   OcularCalibration ocular_;
   Eye eye_[2];
+  // Each eye's learned open and shut lid apertures; kept across model re-creations (the
+  // driver is the same).
+  LidClosure lid_closure_[2];
+  // Each eye's lower lid margin below its head-fixed point, in iris radii, where measured.
+  ValueHistogram lower_lid_[2];
   cv::Vec3d v0_{0, 0, -1};      // V0, model frame
   bool has_last_ = false;
   cv::Vec3d last_dir_model_{0, 0, -1};  // last measured eye direction, model frame

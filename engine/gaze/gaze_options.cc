@@ -32,6 +32,13 @@ Status GazeOptions::Check() const {
       iris.min_inliers < 3 || iris.min_side_inliers < 0 || !(iris_agreement >= 0) ||
       !(iris_open > closed_fraction && iris_open <= 1))
     return Status::Error("gaze: iris fit options out of range");
+  if (!(lids.half_width > 0 && lids.half_height > lids.core_half_height && lids.core_half_height > 0 &&
+        lids.margin_reach > 0 && lids.lower_reach > 0 && lids.edge_clearance_px >= 0 && lids.band_end_fraction > 0 &&
+        lids.band_end_fraction < 1 && lids.skin_rows > 0 && lids.thin_band > 0 && lids.min_step >= 0 &&
+        lids.smooth_sigma_px > 0))
+    return Status::Error("gaze: lid aperture options out of range");
+  if (lower_lid_min_samples < 1) return Status::Error("gaze: lower_lid_min_samples must be >= 1");
+  if (Status s = closure.Check(); !s.ok()) return Status::Error("gaze: " + s.message());
   for (const Zone& z : zones)
     if (z.name.empty() || !(z.radius_deg > 0) || !std::isfinite(z.center[0]) ||
         !std::isfinite(z.center[1]) || !std::isfinite(z.center[2]))

@@ -6,6 +6,8 @@
 
 #include "base/status.h"
 #include "engine/gaze/iris_fit.h"
+#include "engine/gaze/lid_aperture.h"
+#include "engine/gaze/lid_closure.h"
 #include "engine/gaze/ocular_calibration.h"
 #include "engine/gaze/zones.h"
 
@@ -43,6 +45,15 @@ struct GazeOptions {
   // closed_fraction (the eye is open) and below a round pupil's 1.
   double iris_open = 0.6;
   IrisFitOptions iris;
+  // Lid closure (docs/gaze.md "Lid closure"): the lid aperture measured in every image that
+  // sees an eye, and the closure against this driver's learned open and shut apertures.
+  bool measure_lids = true;
+  LidApertureOptions lids;
+  // The lower lid moves little: its margin is measured below the pupil where the pupil is
+  // round (in full view); once this many such frames are seen, where it is not round (a lid
+  // over it, a shut eye), it is held at the median of those (LidApertureOptions).
+  int lower_lid_min_samples = 15;
+  LidClosureOptions closure;
   // §6.1.3: at or below this openness (current / initial pupil height) the eye direction is
   // not measured and the last one is kept.
   double closed_fraction = 0.5;

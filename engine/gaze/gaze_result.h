@@ -20,6 +20,11 @@ struct GazeResult {
   GazeRay ray;                                       // right camera frame
   double eye_yaw_deg = NAN, eye_pitch_deg = NAN;     // eye-in-head, from rest (V0)
   double eye_open[2] = {NAN, NAN};                   // subject's right, left; NaN unknown
+  // Lid closure (docs/gaze.md "Lid closure"): 0 open .. 1 shut, the lid aperture against
+  // this driver's own open aperture learned online; per eye (right, left) and combined
+  // (the mean of the eyes measured). NaN where not measured.
+  double closure[2] = {NAN, NAN};
+  double closure_combined = NAN;
   int zone = -1;                                     // index into the zones; -1 none
   std::string zone_name;
   int pupils = 0;                                    // pupil observations used (eyes x cameras)

@@ -11,17 +11,20 @@ namespace gazeflow::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: gazeflow eval SESSION OUT [--lost-deg D] [--blink-below X] [--quiet]\n"
+    "usage: gazeflow eval SESSION OUT [--lost-deg D] [--blink-below X] [--perclos-window S]\n"
+    "                     [--quiet]\n"
     "  Scores OUT/poses.csv against SESSION/truth.csv relative to init_frame of\n"
     "  OUT/summary.json; writes OUT/eval.json and prints the thesis Table 7.1 layout, then\n"
-    "  the zone, blink, eye-openness, gaze-direction and distraction scores\n"
+    "  the zone, blink, eye-openness, gaze-direction, distraction and fatigue scores\n"
     "  (docs/evaluation.md).\n"
     "  --lost-deg D     geodesic error above which a frame counts as lost (default 10)\n"
     "  --blink-below X  eye_open below which the eye counts as closed (default 0.3)\n"
+    "  --perclos-window S  PERCLOS compared over consecutive windows of S seconds\n"
+    "                   (default 60)\n"
     "  --quiet          do not print the table\n";
 
 int run_eval(int argc, char** argv) {
-  Args args({"lost-deg", "blink-below"}, {"quiet"});
+  Args args({"lost-deg", "blink-below", "perclos-window"}, {"quiet"});
   if (!args.parse(argc, argv)) {
     std::fprintf(stderr, "gazeflow eval: %s\n%s", args.error().c_str(), kUsage);
     return 2;
@@ -36,7 +39,8 @@ int run_eval(int argc, char** argv) {
   }
   EvalOptions options;
   if (!args.get_double("lost-deg", &options.lost_geodesic_deg) ||
-      !args.get_double("blink-below", &options.blink_eye_open_below)) {
+      !args.get_double("blink-below", &options.blink_eye_open_below) ||
+      !args.get_double("perclos-window", &options.perclos_window_s)) {
     std::fprintf(stderr, "gazeflow eval: %s\n", args.error().c_str());
     return 2;
   }

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "engine/analytics/analyse_offline.h"
+#include "host/eval/fatigue_metrics.h"
 
 namespace gazeflow {
 namespace {
@@ -60,9 +61,10 @@ Status distraction_scores(const std::vector<GazeSample>& truth,
   d.eyes_off_road_s_diff = es.eyes_off_road_s - ts.eyes_off_road_s;
   d.blinks_truth = ts.blinks;
   d.blinks_estimate = es.blinks;
+  // BlinkEval scores blinks, FatigueEval the fatigue kinds.
   for (const char* kind : event_kind::kAll)
-    if (std::string_view(kind) != event_kind::kBlink)  // BlinkEval scores blinks
-        d.events.push_back(match_events(kind, truth_events, est_events,
+    if (std::string_view(kind) != event_kind::kBlink && !is_fatigue_kind(kind))
+      d.events.push_back(match_events(kind, truth_events, est_events,
                                       options.event_match_tolerance_s));
   *out = std::move(d);
   return Status::Ok();

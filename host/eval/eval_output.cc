@@ -119,6 +119,70 @@ void write_distraction(json::JsonWriter& w, const DistractionEval& d) {
   w.end_object();
 }
 
+void write_fatigue(json::JsonWriter& w, const FatigueEval& f) {
+  w.key("fatigue");
+  if (!f.available) {
+    w.null();
+    return;
+  }
+  w.begin_object();
+  const ClosureEval& c = f.closure;
+  w.key("closure").begin_object();
+  w.key("frames_after_init").value(c.frames_after_init);
+  w.key("frames").value(c.frames);
+  w.key("coverage").value(c.coverage);
+  w.key("mean_abs_err").value(c.mean_abs_err);
+  w.key("right").begin_object();
+  w.key("frames").value(c.frames_right);
+  w.key("mean_abs_err").value(c.mean_abs_err_right);
+  w.end_object();
+  w.key("left").begin_object();
+  w.key("frames").value(c.frames_left);
+  w.key("mean_abs_err").value(c.mean_abs_err_left);
+  w.end_object();
+  w.end_object();
+  const PerclosEval& p = f.perclos;
+  w.key("perclos").begin_object();
+  w.key("window_s").value(p.window_s);
+  w.key("windows_scored").value(p.scored);
+  w.key("max_abs_err_points").value(p.max_abs_err_points);
+  w.key("mean_abs_err_points").value(p.mean_abs_err_points);
+  w.key("session").begin_object();
+  w.key("truth").value(p.session_truth);
+  w.key("estimate").value(p.session_estimate);
+  w.key("diff_points").value(p.session_diff_points);
+  w.end_object();
+  w.key("windows").begin_array();
+  for (const PerclosWindowScore& s : p.windows) {
+    w.begin_object();
+    w.key("start_s").value(s.start_s);
+    w.key("end_s").value(s.end_s);
+    w.key("truth").value(s.truth);
+    w.key("estimate").value(s.estimate);
+    w.key("abs_err_points").value(s.abs_err_points);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+  w.key("events").begin_object();
+  for (const FatigueEventMatch& m : f.events) {
+    w.key(m.kind).begin_object();
+    w.key("truth").value(m.truth);
+    w.key("found").value(m.found);
+    w.key("estimated").value(m.estimated);
+    w.key("recall").value(m.recall);
+    w.key("precision").value(m.precision);
+    w.end_object();
+  }
+  w.end_object();
+  w.key("false_alarms").begin_object();
+  w.key("count").value(f.false_alarms);
+  w.key("hours").value(f.hours);
+  w.key("per_hour").value(f.false_alarms_per_hour);
+  w.end_object();
+  w.end_object();
+}
+
 std::string fmt(double v, const char* spec = "%.2f") {
   if (!std::isfinite(v)) return "-";
   char buf[32];
@@ -249,6 +313,7 @@ std::string eval_report_json(const EvalReport& r) {
     w.end_object();
   }
   write_distraction(w, r.distraction);
+  write_fatigue(w, r.fatigue);
   w.end_object();
   return w.str();
 }
@@ -337,6 +402,35 @@ std::string format_eval_table(const EvalReport& r) {
     for (const EventMatch& m : d.events)
       append(&o, "  %-20s %6s %6s %9s %8s\n", m.kind, std::to_string(m.truth),
              std::to_string(m.found), std::to_string(m.estimated), std::to_string(m.invented));
+  }
+  if (r.fatigue.available) {
+    const FatigueEval& f = r.fatigue;
+    const ClosureEval& c = f.closure;
+    append(&o, "lid closure: mean |error| %s (right %s, left %s), estimated on %s%% of %s frames\n",
+           fmt(c.mean_abs_err, "%.3f"), fmt(c.mean_abs_err_right, "%.3f"),
+           fmt(c.mean_abs_err_left, "%.3f"), fmt(100 * c.coverage, "%.1f"),
+           std::to_string(c.frames_after_init));
+    const PerclosEval& p = f.perclos;
+    append(&o, "PERCLOS (P80) session, truth / estimate: %s%% / %s%% (diff %s points)\n",
+           fmt(100 * p.session_truth, "%.1f"), fmt(100 * p.session_estimate, "%.1f"),
+           fmt(p.session_diff_points, "%+.1f"));
+    append(&o, "  per %s s window: |error| max %s mean %s points (%s of ",
+           fmt(p.window_s, "%g"), fmt(p.max_abs_err_points, "%.1f"),
+           fmt(p.mean_abs_err_points, "%.1f"), std::to_string(p.scored));
+    append(&o, "%s windows judged on both sides)\n", std::to_string(p.windows.size()));
+    for (const PerclosWindowScore& s : p.windows)
+      append(&o, "    %s-%s s  truth %s%%  estimate %s%%\n", fmt(s.start_s, "%.0f"),
+             fmt(s.end_s, "%.0f"), fmt(100 * s.truth, "%.1f"), fmt(100 * s.estimate, "%.1f"));
+    append(&o, "  %-20s %6s %6s %9s %s\n", "fatigue event", "truth", "found", "estimated",
+           "  recall precision");
+    for (const FatigueEventMatch& m : f.events) {
+      char rp[64];
+      std::snprintf(rp, sizeof rp, "%8s %9s", fmt(m.recall).c_str(), fmt(m.precision).c_str());
+      append(&o, "  %-20s %6s %6s %9s %s\n", m.kind, std::to_string(m.truth),
+             std::to_string(m.found), std::to_string(m.estimated), rp);
+    }
+    append(&o, "  false fatigue alarms: %s in %s h (%s per hour)\n", std::to_string(f.false_alarms),
+           fmt(f.hours, "%.3f"), fmt(f.false_alarms_per_hour, "%.1f"));
   }
   return o;
 }

@@ -1,6 +1,6 @@
 // What `gazeflow eval` measures (docs/evaluation.md): the thesis Table 7.1 layout plus
-// geodesic, translation, robustness, gaze, eye, zone, blink and distraction scores, and the
-// options behind them.
+// geodesic, translation, robustness, gaze, eye, zone, blink, distraction and fatigue scores,
+// and the options behind them.
 #pragma once
 #include <map>
 #include <string>
@@ -31,6 +31,14 @@ struct EvalOptions {
   // DistractionEval: a true and an estimated event match when their times overlap after
   // widening each by this many seconds on both sides.
   double event_match_tolerance_s = 0.5;
+  // FatigueEval: PERCLOS compared over consecutive windows of this length (also the
+  // analytics' perclos_window_s on both sides, for perclos_high).
+  double perclos_window_s = 60.0;
+  // A true and an estimated fatigue event match when of the same kind, their onsets within
+  // fatigue_onset_tolerance_s and the estimated duration within fatigue_duration_tolerance
+  // (a fraction) of the true one.
+  double fatigue_onset_tolerance_s = 0.3;
+  double fatigue_duration_tolerance = 0.2;
   Status Check() const;
 };
 
@@ -150,7 +158,61 @@ struct DistractionEval {
   double prc_truth = std::nan(""), prc_estimate = std::nan(""), prc_diff = std::nan("");
   double eyes_off_road_s_truth = 0, eyes_off_road_s_estimate = 0, eyes_off_road_s_diff = 0;
   int blinks_truth = 0, blinks_estimate = 0;
-  std::vector<EventMatch> events;  // every kind but blink (BlinkEval scores those)
+  // Every kind but blink (BlinkEval scores those) and the fatigue kinds (FatigueEval).
+  std::vector<EventMatch> events;
+};
+
+// Lid closure (0 open .. 1 shut): the estimate (poses.csv closure, and per eye closure_right,
+// closure_left) against truth.csv's, over the frames after init where both are known.
+struct ClosureEval {
+  int frames_after_init = 0;
+  int frames = 0;                 // frames with an estimated closure
+  double coverage = std::nan("");  // frames / frames_after_init
+  double mean_abs_err = std::nan("");
+  int frames_right = 0, frames_left = 0;
+  double mean_abs_err_right = std::nan(""), mean_abs_err_left = std::nan("");
+};
+
+// One PERCLOS window: P80 (share of known frames with closure >= 0.8) of the truth and of the
+// estimate at the window's last frame, from PerclosWindow(window, 0.5); NaN when not judged.
+struct PerclosWindowScore {
+  double start_s = 0, end_s = 0;  // [start_s, end_s)
+  double truth = std::nan(""), estimate = std::nan("");
+  double abs_err_points = std::nan("");  // |estimate - truth| x 100
+};
+
+struct PerclosEval {
+  double window_s = 60;
+  std::vector<PerclosWindowScore> windows;  // consecutive, non-overlapping, full windows
+  int scored = 0;                           // windows with both sides judged
+  double max_abs_err_points = std::nan(""), mean_abs_err_points = std::nan("");
+  // Session P80 of the analytics (SessionStatistics::fatigue.perclos), as fractions; diff in
+  // points (estimate - truth) x 100.
+  double session_truth = std::nan(""), session_estimate = std::nan("");
+  double session_diff_points = std::nan("");
+};
+
+// Fatigue events of one kind, matched one to one (FatigueEval).
+struct FatigueEventMatch {
+  std::string kind;
+  int truth = 0, estimated = 0;
+  int found = 0;  // matched pairs
+  double recall = std::nan(""), precision = std::nan("");  // found / truth, found / estimated
+};
+
+// The fatigue analytics (engine/analytics) run on the truth and on the estimate over the frames
+// after init: closure error, PERCLOS per window and for the session, events matched by kind,
+// false alarms per hour.
+struct FatigueEval {
+  bool available = false;  // the estimate reports a lid closure somewhere
+  ClosureEval closure;
+  PerclosEval perclos;
+  std::vector<FatigueEventMatch> events;  // microsleep, sleep, nod, unresponsive, perclos_high
+  // Estimated microsleep, sleep, nod and unresponsive events matching no true event, per hour
+  // of the frames after init.
+  int false_alarms = 0;
+  double hours = 0;
+  double false_alarms_per_hour = std::nan("");
 };
 
 // One truth frame after init, as the evaluator scored it (for plots: `gazeflow report`).
@@ -182,6 +244,7 @@ struct EvalReport {
   GazeEval gaze;
   EyeOpenEval eye_open;
   DistractionEval distraction;
+  FatigueEval fatigue;
 };
 
 }  // namespace gazeflow

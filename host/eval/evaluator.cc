@@ -9,6 +9,7 @@
 #include "host/eval/distraction_metrics.h"
 #include "host/eval/eval_output.h"
 #include "host/eval/event_metrics.h"
+#include "host/eval/fatigue_metrics.h"
 #include "host/eval/gaze_metrics.h"
 #include "host/eval/rotation_metrics.h"
 #include "host/eval/run_output_check.h"
@@ -61,6 +62,10 @@ Status EvalOptions::Check() const {
     return Status::Error("eyes_open_at_least must be in [0, 1]");
   if (!(event_match_tolerance_s >= 0))
     return Status::Error("event_match_tolerance_s must be >= 0");
+  if (!(perclos_window_s > 0 && std::isfinite(perclos_window_s)))
+    return Status::Error("perclos_window_s must be > 0");
+  if (!(fatigue_onset_tolerance_s >= 0) || !(fatigue_duration_tolerance >= 0))
+    return Status::Error("fatigue_onset_tolerance_s and fatigue_duration_tolerance must be >= 0");
   return Status::Ok();
 }
 
@@ -103,7 +108,8 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
   std::vector<bool> eyes_open;  // truth eye_open >= eyes_open_at_least
   std::vector<TranslationSample> translation;
   std::vector<GazeErrorSample> gaze_errors;
-  std::vector<GazeSample> truth_samples, est_samples;  // the distraction analytics' input
+  std::vector<GazeSample> truth_samples, est_samples;  // the analytics' input
+  ClosureSeries truth_closure, est_closure;            // lid closure per eye and combined
   // The truth timeline from model creation on (std::map iterates in frame order).
   for (auto it = truth_at.lower_bound(std::max(r.init_frame, 0)); it != truth_at.end(); ++it) {
     const TruthRow& t = *it->second;
@@ -161,12 +167,37 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
         ef.gaze_err_deg = err;
       }
     }
+    const double ef_true_yaw = ef.true_yaw_deg, ef_true_pitch = ef.true_pitch_deg;
     if (frames) frames->push_back(std::move(ef));
     // Both sides on the truth's clock, so their events compare in the same time base.
-    truth_samples.push_back({t.frame, t.time_s, true, t.zone, t.eye_open});
+    // The truth: an ideal tracker that always sees the face, its angles relative to the
+    // model-creation pose as the estimate's are.
+    GazeSample ts{t.frame, t.time_s, true, t.zone, t.eye_open};
+    ts.face = true;
+    ts.closure = t.closure();
+    ts.head_yaw_deg = have_model ? ef_true_yaw : t.yaw_deg;
+    ts.head_pitch_deg = have_model ? ef_true_pitch : t.pitch_deg;
+    ts.eye_yaw_deg = t.eye_yaw_deg, ts.eye_pitch_deg = t.eye_pitch_deg;
+    truth_samples.push_back(ts);
+    truth_closure.right.push_back(t.closure_right_or_open());
+    truth_closure.left.push_back(t.closure_left_or_open());
+    truth_closure.mean.push_back(ts.closure);
+    // The estimate as gazeflow run feeds its own analytics: the face while a pose exists, the
+    // eye angles only from pupils measured in the frame (gaze_source eyes).
     GazeSample e{t.frame, t.time_s, p && has_gaze(*p), "", est_open.back()};
     if (e.valid) e.zone = p->zone;
+    const bool pose = have_model && p && p->success && finite3(p->yaw_deg, p->pitch_deg, p->roll_deg);
+    e.face = pose;
+    if (pose) {
+      e.closure = p->closure;
+      e.head_yaw_deg = p->yaw_deg, e.head_pitch_deg = p->pitch_deg;
+      if (has_gaze(*p) && p->gaze_source == "eyes")
+        e.eye_yaw_deg = p->eye_yaw_deg, e.eye_pitch_deg = p->eye_pitch_deg;
+    }
     est_samples.push_back(e);
+    est_closure.right.push_back(pose ? p->closure_right : std::nan(""));
+    est_closure.left.push_back(pose ? p->closure_left : std::nan(""));
+    est_closure.mean.push_back(e.closure);
   }
   if (r.frames_after_init > 0)
     r.success_rate = static_cast<double>(r.success_frames) / r.frames_after_init;
@@ -204,6 +235,17 @@ Status evaluate_rows(const std::vector<TruthRow>& truth, const std::vector<PoseR
     r.blinks.available = true;
     r.eye_open = eye_open_error(truth_open, est_open);
     r.eye_open.available = true;
+  }
+  const bool est_closure_any = std::any_of(poses.begin(), poses.end(), [](const PoseRow& p) {
+    return p.success && (std::isfinite(p.closure) || std::isfinite(p.closure_right) ||
+                         std::isfinite(p.closure_left));
+  });
+  if (have_model && est_closure_any) {
+    if (Status f = fatigue_scores(truth_samples, est_samples, truth_closure, est_closure, options,
+                                  &r.fatigue);
+        !f)
+      return Status::Error(sources.truth + ": fatigue analytics: " + f.message());
+    r.fatigue.available = true;
   }
   *report = std::move(r);
   return Status::Ok();

@@ -11,7 +11,8 @@ const char* const kPosesHeader =
     "frame,time_s,success,confidence,yaw_deg,pitch_deg,roll_deg,tx_mm,ty_mm,tz_mm,"
     "n_features,n_inliers,reproj_px,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz,"
     "eye_open_right,eye_open_left,zone";
-const char* const kPosesExtraHeader = "gaze_source,eye_yaw_deg,eye_pitch_deg";
+const char* const kPosesExtraHeader =
+    "gaze_source,eye_yaw_deg,eye_pitch_deg,closure_right,closure_left,closure,state";
 
 std::string format_pose_row(const PoseRow& r) {
   using csv::num;
@@ -28,6 +29,8 @@ std::string format_pose_row(const PoseRow& r) {
   s += "," + r.zone;
   s += "," + r.gaze_source;
   add(r.eye_yaw_deg), add(r.eye_pitch_deg);
+  add(r.closure_right), add(r.closure_left), add(r.closure);
+  s += "," + r.state;
   return s;
 }
 
@@ -99,6 +102,14 @@ Status read_poses_csv(std::istream& in, const std::string& path, std::vector<Pos
       r.gaze_source = f[22];
       if (!(s = opt(23, &r.eye_yaw_deg))) return s;
       if (!(s = opt(24, &r.eye_pitch_deg))) return s;
+      // Files written before the closure and state columns end here.
+      if (f.size() >= expected.size() + 7 && header.size() >= expected.size() + 7 &&
+          header[25] == "closure_right") {
+        if (!(s = opt(25, &r.closure_right))) return s;
+        if (!(s = opt(26, &r.closure_left))) return s;
+        if (!(s = opt(27, &r.closure))) return s;
+        r.state = f[28];
+      }
     }
     if (r.success && (std::isnan(r.yaw_deg) || std::isnan(r.pitch_deg) || std::isnan(r.roll_deg)))
       return Status::Error(where + "success=1 but a rotation column is empty");

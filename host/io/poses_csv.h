@@ -27,9 +27,12 @@ struct PoseRow {
   double eye_open_right = kNoValue, eye_open_left = kNoValue;
   std::string zone;
   // Columns gazeflow adds after the contract's (docs/formats.md "poses.csv"): where the gaze
-  // came from (eyes, held, head, empty) and the estimated eye-in-head angles.
+  // came from (eyes, held, head, empty) and the estimated eye-in-head angles; the lid
+  // closure per eye and combined (0 open .. 1 shut); the driver state (docs/analytics.md).
   std::string gaze_source;
   double eye_yaw_deg = kNoValue, eye_pitch_deg = kNoValue;
+  double closure_right = kNoValue, closure_left = kNoValue, closure = kNoValue;
+  std::string state;
 };
 
 // The contract's 22 columns (docs/formats.md); readers accept files that end there.

@@ -16,7 +16,7 @@ using nlohmann::json;
 
 // Columns that hold text; every other one is a number (or null when empty).
 bool is_text_column(const std::string& name) {
-  return name == "zone" || name == "gaze_source" || name == "kind";
+  return name == "zone" || name == "gaze_source" || name == "kind" || name == "state";
 }
 
 void add_csv_row(const std::string& header, const std::string& row, json* out) {

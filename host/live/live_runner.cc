@@ -291,10 +291,15 @@ Status run_live(std::vector<RigSpec> specs, const LiveOptions& options, KernelSe
       (void)r->mqtt->publish(r->topic_pose, pose_json(r->spec.name, row, processed, capture_ms, latency_ms),
                              0, false);
     });
-    if (SessionAnalytics* a = rr.output.analytics())
-      a->set_event_listener([r](const Event& e) {
+    if (SessionAnalytics* a = rr.output.analytics()) {
+      // Completed events and onsets (end_frame -1) on the same topic: a live user gets the
+      // alarm when its threshold is crossed, and an unresponsive driver's escalations.
+      auto publish = [r](const Event& e) {
         if (r->mqtt) (void)r->mqtt->publish(r->topic_event, event_json(r->spec.name, e), 1, false);
-      });
+      };
+      a->set_event_listener(publish);
+      a->set_onset_listener(publish);
+    }
     SessionSpec spec;
     spec.feed = &rr.feed;
     spec.processor = rr.processor.get();

@@ -105,6 +105,10 @@ py::dict columns(const std::vector<PoseRow>& rows) {
   col("gaze_source", [](const PoseRow& r) { return r.gaze_source; });
   col("eye_yaw_deg", [](const PoseRow& r) { return r.eye_yaw_deg; });
   col("eye_pitch_deg", [](const PoseRow& r) { return r.eye_pitch_deg; });
+  col("closure_right", [](const PoseRow& r) { return r.closure_right; });
+  col("closure_left", [](const PoseRow& r) { return r.closure_left; });
+  col("closure", [](const PoseRow& r) { return r.closure; });
+  col("state", [](const PoseRow& r) { return r.state; });
   return out;
 }
 

@@ -1,5 +1,5 @@
 // The overview page of a batch (`gazeflow report --batch ROOT`): one row per session of
-// ROOT/batch.json with its status, speed, PRC and events, linked to the session's own report.
+// ROOT/batch.json with its status, speed, PRC, PERCLOS, fatigue counts and events, linked to the session's own report.
 #pragma once
 #include <string>
 #include <vector>

@@ -1,6 +1,8 @@
 // Vega-Lite specs of the report (https://vega.github.io/vega-lite/docs/).
 #include "host/report/charts.h"
 
+#include "host/report/csv_dataset.h"
+
 namespace gazeflow::report::charts {
 namespace {
 
@@ -131,6 +133,94 @@ Spec events_timeline() {
        "encoding": {"x": {"field": "start", "type": "quantitative"}}}]})json");
 }
 
+// The driver states (docs/analytics.md "Driver state") in the colours of the instructor page
+// (host/live/web/style.css): alert green, distracted amber, drowsy orange, asleep and
+// unresponsive red, unknown grey.
+Spec fatigue(bool with_state, bool with_closure, bool with_events, double window_s,
+             double perclos_high) {
+  Spec s = parse(R"json({
+    "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
+    "vconcat": [],
+    "resolve": {"scale": {"x": "shared", "color": "independent"}}})json");
+  if (with_state)
+    s["vconcat"].push_back(parse(R"json({
+      "data": {"name": "driver_state"}, "width": 880, "height": 34,
+      "mark": "rect",
+      "encoding": {
+        "x": {"field": "start", "type": "quantitative", "title": null},
+        "x2": {"field": "end"},
+        "color": {"field": "state", "type": "nominal", "title": "driver state",
+                  "scale": {"domain": ["alert", "distracted", "drowsy", "asleep", "unresponsive", "unknown"],
+                            "range": ["#2a9d8f", "#e9a400", "#f3722c", "#d62828", "#8b0000", "#b0b7bf"]}},
+        "tooltip": [{"field": "state"}, {"field": "start", "title": "from (s)"},
+                    {"field": "end", "title": "to (s)"}]}})json"));
+  if (!with_closure) return s;
+  const std::string w = CsvDataset::num(window_s, 1) + " s";
+  const std::string trailing = "PERCLOS, trailing " + w, early = "PERCLOS since the start (< " + w + ")";
+  Spec lines = parse(R"json({
+    "data": {"name": "frames"},
+    "transform": [{"fold": ["closure", "perclos", "perclos_start"], "as": ["key", "v"]}],
+    "mark": {"type": "line"},
+    "encoding": {
+      "x": {"field": "t", "type": "quantitative", "title": "time (s)"},
+      "y": {"field": "v", "type": "quantitative", "scale": {"domain": [0, 1]},
+            "title": "closure, PERCLOS (0 open … 1 shut)"},
+      "color": {"field": "series", "type": "nominal", "title": null},
+      "strokeDash": {"field": "series", "type": "nominal", "legend": null},
+      "size": {"field": "series", "type": "nominal", "legend": null}}})json");
+  lines["mark"]["invalid"] = kBreakAtGaps;
+  if (with_events) lines["encoding"]["x"]["title"] = nullptr;  // the lanes below carry it
+  lines["transform"].push_back({{"calculate", "datum.key == 'closure' ? 'closure (per frame)' : datum.key == 'perclos' ? '" +
+                                                  trailing + "' : '" + early + "'"},
+                                {"as", "series"}});
+  const Spec domain = {"closure (per frame)", trailing, early};
+  lines["encoding"]["color"]["scale"] = {{"domain", domain}, {"range", {"#8d99ae", "#1d3557", "#1d3557"}}};
+  lines["encoding"]["strokeDash"]["scale"] = {{"domain", domain},
+                                              {"range", {Spec::array({1, 0}), Spec::array({1, 0}), Spec::array({5, 3})}}};
+  lines["encoding"]["size"]["scale"] = {{"domain", domain}, {"range", {1, 2.4, 2.4}}};
+  Spec rule = parse(R"json({
+    "data": {"values": [{}]},
+    "mark": {"type": "rule", "color": "#e63946", "strokeDash": [3, 3]},
+    "encoding": {"y": {"datum": 0}}})json");
+  rule["encoding"]["y"]["datum"] = perclos_high;
+  Spec closure = {{"width", 880}, {"height", 200}, {"layer", Spec::array()},
+                  {"resolve", {{"scale", {{"color", "independent"}}}}}};
+  // The fatigue events: shaded under the closure, and each kind in a lane of its own below.
+  const Spec kinds = {"microsleep", "sleep", "nod", "unresponsive", "perclos_high"};
+  const Spec kind_colours = {"#f3722c", "#d62828", "#7b2cbf", "#3d0c02", "#e9a400"};
+  if (with_events)
+    closure["layer"].push_back(parse(R"json({
+      "data": {"name": "fatigue_events"},
+      "mark": {"type": "rect", "opacity": 0.2},
+      "encoding": {
+        "x": {"field": "start", "type": "quantitative"},
+        "x2": {"field": "end"},
+        "color": {"field": "kind", "type": "nominal", "title": "fatigue event"},
+        "tooltip": [{"field": "kind"}, {"field": "start", "title": "from (s)"},
+                    {"field": "end", "title": "to (s)"}, {"field": "value"}]}})json"));
+  if (with_events)
+    closure["layer"][0]["encoding"]["color"]["scale"] = {{"domain", kinds}, {"range", kind_colours}};
+  closure["layer"].push_back(std::move(lines));
+  closure["layer"].push_back(std::move(rule));
+  s["vconcat"].push_back(std::move(closure));
+  if (with_events) {
+    Spec lanes = parse(R"json({
+      "data": {"name": "fatigue_events"}, "width": 880, "height": {"step": 16},
+      "mark": "rect",
+      "encoding": {
+        "x": {"field": "start", "type": "quantitative", "title": "time (s)"},
+        "x2": {"field": "end"},
+        "y": {"field": "kind", "type": "nominal", "title": null},
+        "color": {"field": "kind", "type": "nominal", "legend": null},
+        "tooltip": [{"field": "kind"}, {"field": "start", "title": "from (s)"},
+                    {"field": "end", "title": "to (s)"}, {"field": "value"}]}})json");
+    lanes["encoding"]["y"]["sort"] = kinds;
+    lanes["encoding"]["color"]["scale"] = {{"domain", kinds}, {"range", kind_colours}};
+    s["vconcat"].push_back(std::move(lanes));
+  }
+  return s;
+}
+
 Spec eval_rotation() {
   Spec s = parse(R"json({
     "$schema": "https://vega.github.io/schema/vega-lite/v5.json",
@@ -182,6 +272,11 @@ Spec eval_error_histogram() {
 
 
 Spec batch_prc() { return value_bars("sessions", "name", "prc", "PRC (%)", "#2a9d8f", true); }
+
+Spec batch_perclos() {
+  return value_bars("sessions", "name", "perclos", "PERCLOS (% of time with the lids ≥ 80 % closed)",
+                    "#f3722c", true);
+}
 
 Spec batch_speed() {
   return value_bars("sessions", "name", "fps", "tracked frames per second", "#457b9d", false);

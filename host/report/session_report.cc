@@ -1,9 +1,12 @@
 // Shaping a session's outputs into the report's tables and chart datasets.
 #include "host/report/session_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
+#include "engine/analytics/analytics_options.h"
+#include "engine/analytics/perclos_window.h"
 #include "host/report/charts.h"
 
 namespace gazeflow::report {
@@ -32,7 +35,9 @@ std::string shown(const json::Value* v) {
     default: return "…";
   }
 }
-std::string pct(double fraction) { return cell(100 * fraction, 1) + " %"; }
+std::string pct(double fraction) {
+  return std::isfinite(fraction) ? cell(100 * fraction, 1) + " %" : "–";
+}
 
 // Consecutive rows with the same label, as [start, end) time segments: the end of a run is
 // the time of its last row plus one frame period. Rows with an empty label make no segment.
@@ -49,11 +54,56 @@ void runs(const std::vector<Row>& rows, double period, const std::function<std::
   }
 }
 
-void head_section(const SessionInputs& in, Page* p) {
-  CsvDataset frames({{"t", kNum}, {"yaw", kNum}, {"pitch", kNum}, {"roll", kNum}, {"inliers", kNum}});
-  for (const PoseRow& r : in.poses)
-    frames.add_row({n(r.time_s, 3), n(r.yaw_deg, 2), n(r.pitch_deg, 2), n(r.roll_deg, 2),
-                    r.success ? std::to_string(r.n_inliers) : ""});
+// The lid closure of poses.csv and the PERCLOS the report computes from it, per row.
+struct ClosureTrace {
+  bool any = false;  // some row has a known closure (poses.csv has the closure column)
+  // The P80 of the trailing window, judged as the analytics judge it (PerclosWindow: once the
+  // session spans the window and half its frames have a known closure); NaN before.
+  std::vector<double> perclos;
+  // The P80 since the first row, while the session spans less than the window (with half the
+  // frames known); NaN from then on.
+  std::vector<double> perclos_start;
+};
+
+ClosureTrace closure_trace(const SessionInputs& in, const AnalyticsOptions& o) {
+  ClosureTrace tr;
+  PerclosWindow window(o.perclos_window_s, o.perclos_min_coverage);
+  const double p = in.frame_period_s, slack = std::max(1e-6, 0.5 * p);
+  size_t rows = 0, known = 0, shut = 0;
+  for (const PoseRow& r : in.poses) {
+    const bool k = std::isfinite(r.closure);
+    tr.any = tr.any || k;
+    const double c = k ? r.closure : std::nan("");
+    const double v = window.add(r.time_s, p, c).p80;
+    tr.perclos.push_back(v);
+    ++rows, known += k, shut += k && c >= 0.8;  // P80: at least 80 % closed
+    const bool full = r.time_s + p - in.poses.front().time_s >= o.perclos_window_s - slack;
+    tr.perclos_start.push_back(!full && known > 0 &&
+                                       static_cast<double>(known) >= o.perclos_min_coverage * rows - 1e-9
+                                   ? static_cast<double>(shut) / known
+                                   : std::nan(""));
+  }
+  return tr;
+}
+
+void head_section(const SessionInputs& in, const ClosureTrace& tr, Page* p) {
+  // The fatigue chart draws the closure columns from the same rows (only when there are any).
+  std::vector<std::pair<std::string, Type>> cols = {
+      {"t", kNum}, {"yaw", kNum}, {"pitch", kNum}, {"roll", kNum}, {"inliers", kNum}};
+  if (tr.any)
+    for (const char* c : {"closure", "perclos", "perclos_start"}) cols.push_back({c, kNum});
+  CsvDataset frames(cols);
+  for (size_t i = 0; i < in.poses.size(); ++i) {
+    const PoseRow& r = in.poses[i];
+    std::vector<std::string> row = {n(r.time_s, 3), n(r.yaw_deg, 2), n(r.pitch_deg, 2),
+                                    n(r.roll_deg, 2), r.success ? std::to_string(r.n_inliers) : ""};
+    if (tr.any) {
+      row.push_back(n(r.closure, 3));
+      row.push_back(n(tr.perclos[i], 4));
+      row.push_back(n(tr.perclos_start[i], 4));
+    }
+    frames.add_row(row);
+  }
   p->datasets["frames"] = std::move(frames);
   p->charts["head"] = charts::head_rotation();
   Section s{"head", "Head rotation", {}};
@@ -173,7 +223,7 @@ void task_section(const SessionInputs& in, Page* p) {
 }
 
 void events_section(const SessionInputs& in, Page* p) {
-  Section s{"events", "Distraction events", {}};
+  Section s{"events", "Distraction and fatigue events", {}};
   if (!in.have_events) {
     s.html("<p class=\"note\">No events.csv: the run had the gaze stage off.</p>");
     p->sections.push_back(std::move(s));
@@ -197,6 +247,128 @@ void events_section(const SessionInputs& in, Page* p) {
     p->charts["events"] = charts::events_timeline();
     s.chart("events");
   }
+  p->sections.push_back(std::move(s));
+}
+
+bool is_fatigue_kind(const std::string& k) {
+  for (const char* f : {event_kind::kMicrosleep, event_kind::kSleep, event_kind::kNod,
+                        event_kind::kUnresponsive, event_kind::kPerclosHigh})
+    if (k == f) return true;
+  return false;
+}
+
+void fatigue_section(const SessionInputs& in, const ClosureTrace& tr, const AnalyticsOptions& o,
+                     Page* p) {
+  Section s{"fatigue", "Fatigue: lid closure, PERCLOS and driver state", {}};
+  const json::Value* st = in.summary.find("statistics");
+  const json::Value* f = at(st, "fatigue");
+  CsvDataset states({{"start", kNum}, {"end", kNum}, {"state", kStr}});
+  runs<PoseRow>(in.poses, in.frame_period_s, [](const PoseRow& r) { return r.state; },
+                [&](double a, double b, const std::string& l) {
+                  states.add_row({n(a, 3), n(b, 3), CsvDataset::str(l)});
+                });
+  if (!tr.any && states.rows() == 0 && !f) {
+    s.html("<p class=\"note\">No lid closure and no driver state: this poses.csv has no "
+           "<code>closure</code> and <code>state</code> columns (written before gazeflow measured "
+           "fatigue, or the eyes were never measured), and summary.json has no fatigue "
+           "statistics.</p>");
+    p->sections.push_back(std::move(s));
+    return;
+  }
+  CsvDataset ev({{"start", kNum}, {"end", kNum}, {"kind", kStr}, {"value", kNum}});
+  for (const Event& e : in.events)
+    if (is_fatigue_kind(e.kind)) ev.add_row({n(e.start_s, 3), n(e.end_s, 3), e.kind, n(e.value, 4)});
+  const std::string w = cell(o.perclos_window_s, 0) + " s";
+  if (tr.any || states.rows() > 0) {
+    std::string note = "<p class=\"note\">";
+    if (states.rows() > 0)
+      note += "Top: the driver state of each frame (poses.csv <code>state</code>; docs/analytics.md "
+              "\"Driver state\"). ";
+    if (tr.any)
+      note += "The lid closure of each frame (0 open … 1 shut; gaps where it is unknown) and "
+              "PERCLOS, the share of the trailing " + w + " with the lids at least 80 % closed, "
+              "judged once the session spans " + w + " (dashed before: since the start); the "
+              "dashed red line is the " + pct(o.perclos_high) + " of <code>perclos_high</code>" +
+              (ev.rows() > 0 ? "; shaded, and in lanes below: the fatigue events." : ".");
+    s.html(note + "</p>");
+    if (states.rows() > 0) p->datasets["driver_state"] = std::move(states);
+    const bool with_events = tr.any && ev.rows() > 0;
+    if (with_events) p->datasets["fatigue_events"] = std::move(ev);
+    p->charts["fatigue"] = charts::fatigue(p->datasets.count("driver_state") > 0, tr.any,
+                                           with_events, o.perclos_window_s, o.perclos_high);
+    s.chart("fatigue");
+  } else {
+    s.html("<p class=\"note\">No chart: this poses.csv has no <code>closure</code> and "
+           "<code>state</code> columns (written before gazeflow measured fatigue), or the eyes were "
+           "never measured.</p>");
+  }
+  if (!f) {
+    s.html("<p class=\"note\">No fatigue statistics in summary.json.</p>");
+    p->sections.push_back(std::move(s));
+    return;
+  }
+  const json::Value* counts = at(st, "event_counts");
+  const json::Value* b = f->find("blink_parameters");
+  std::string tables = "<div class=\"tables\">";
+  tables += table({"PERCLOS (P80)", "P70", "mean closure", "highest " + w + " PERCLOS",
+                   "longest closure (s)", "microsleeps", "sleeps", "nods", "unresponsive",
+                   "PERCLOS high"},
+                  {{pct(number(f->find("perclos"))), pct(number(f->find("perclos_p70"))),
+                    cell(number(f->find("closure_mean")), 2),
+                    pct(number(f->find("perclos_window_max"))),
+                    cell(number(f->find("closed_max_s")), 2), shown(f->find("microsleeps")),
+                    shown(f->find("sleeps")), shown(f->find("nods")), shown(f->find("unresponsive")),
+                    shown(at(counts, event_kind::kPerclosHigh))}},
+                  {0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+  if (b)
+    tables += table({"blinks", "per min", "mean duration (s)", "p90 duration (s)", "closing (s)",
+                     "reopening (s)", "AVR (s)", "long blinks"},
+                    {{shown(b->find("count")), cell(number(b->find("rate_per_min")), 1),
+                      cell(number(b->find("duration_mean_s")), 3),
+                      cell(number(b->find("duration_p90_s")), 3),
+                      cell(number(b->find("closing_mean_s")), 3),
+                      cell(number(b->find("reopening_mean_s")), 3),
+                      cell(number(b->find("avr_mean_s")), 3), pct(number(b->find("long_share")))}},
+                    {0, 1, 2, 3, 4, 5, 6, 7});
+  tables += "</div>";
+  std::vector<std::vector<std::string>> minutes, tasks, episodes;
+  if (const json::Value* m = f->find("minutes"))
+    for (const json::Value& r : m->array)
+      minutes.push_back({shown(r.find("minute")), shown(r.find("blinks")),
+                         cell(number(r.find("blink_rate_per_min")), 1),
+                         cell(number(r.find("blink_duration_mean_s")), 3),
+                         pct(number(r.find("long_blink_share"))), pct(number(r.find("perclos")))});
+  if (const json::Value* ts = at(st, "tasks"))
+    for (const json::Value& t : ts->array)
+      if (const json::Value* tf = t.find("fatigue"))
+        tasks.push_back({text(t.find("label")), pct(number(tf->find("perclos"))),
+                         shown(at(tf->find("blink_parameters"), "count")),
+                         shown(tf->find("microsleeps")), shown(tf->find("sleeps")),
+                         shown(tf->find("nods")), shown(tf->find("unresponsive"))});
+  if (const json::Value* e = f->find("episodes"))
+    for (const json::Value& r : e->array)
+      episodes.push_back({text(r.find("kind")), cell(number(r.find("start_s")), 2),
+                          cell(number(r.find("end_s")), 2),
+                          cell(number(r.find("end_s")) - number(r.find("start_s")), 2),
+                          cell(number(r.find("head_drop_deg")), 1)});
+  if (!minutes.empty() || !tasks.empty() || !episodes.empty()) {
+    tables += "<div class=\"tables\">";
+    if (!minutes.empty())
+      tables += table({"minute", "blinks", "per min", "mean duration (s)", "long blinks", "PERCLOS"},
+                      minutes, {0, 1, 2, 3, 4, 5});
+    if (!tasks.empty())
+      tables += table({"task", "PERCLOS", "blinks", "microsleeps", "sleeps", "nods", "unresponsive"},
+                      tasks, {1, 2, 3, 4, 5, 6});
+    if (!episodes.empty())
+      tables += "<div class=\"scroll\">" +
+                table({"episode", "from (s)", "to (s)", "duration (s)", "head drop (deg)"}, episodes,
+                      {1, 2, 3, 4}) +
+                "</div>";
+    tables += "</div>";
+  }
+  s.html(tables + "<p class=\"note\">From summary.json <code>statistics.fatigue</code> "
+                  "(docs/analytics.md \"Fatigue statistics\"); the highest " + w +
+         " PERCLOS is judged only once the session spans " + w + ".</p>");
   p->sections.push_back(std::move(s));
 }
 
@@ -292,10 +464,13 @@ Page session_page(const SessionInputs& in) {
     p.subtitle += "; the run was interrupted (" + text(v) + ") and covers part of the session";
   if (const json::Value* v = in.summary.find("error"))
     p.subtitle += "; the run stopped on an error: " + text(v);
-  head_section(in, &p);
+  const AnalyticsOptions analytics;  // the options gazeflow run uses (docs/formats.md)
+  const ClosureTrace closure = closure_trace(in, analytics);
+  head_section(in, closure, &p);
   zone_section(in, &p);
   task_section(in, &p);
   events_section(in, &p);
+  fatigue_section(in, closure, analytics, &p);
   eval_section(in, &p);
   settings_section(in, &p);
   return p;

@@ -29,6 +29,9 @@ PoseRow to_pose_row(const FrameResult& r) {
     }
     row.eye_open_right = g.eye_open[0];
     row.eye_open_left = g.eye_open[1];
+    row.closure_right = g.closure[0];
+    row.closure_left = g.closure[1];
+    row.closure = g.closure_combined;
   }
   return row;
 }

@@ -16,6 +16,17 @@ GazeSample gaze_sample(const FrameResult& r) {
   for (double v : r.gaze.eye_open)
     if (!std::isnan(v)) sum += v, ++known;
   if (known > 0) g.eye_open = sum / known;
+  g.face = r.success;
+  if (r.success) {
+    g.closure = r.gaze.closure_combined;
+    g.head_yaw_deg = r.rotation.yaw_deg;
+    g.head_pitch_deg = r.rotation.pitch_deg;
+    // Eye angles only where the eyes were measured: a held or head-only gaze does not move.
+    if (r.gaze.source == GazeSource::kEyes) {
+      g.eye_yaw_deg = r.gaze.eye_yaw_deg;
+      g.eye_pitch_deg = r.gaze.eye_pitch_deg;
+    }
+  }
   return g;
 }
 
@@ -35,10 +46,12 @@ Status SessionAnalytics::add(const FrameResult& r) {
     gaze_.ocular_radius_mm = g.ocular_radius_mm;
     gaze_.radius_converged = g.radius_converged;
   }
-  std::vector<Event> completed;
-  if (Status s = monitor_->add(gaze_sample(r), &completed, nullptr); !s.ok())
+  std::vector<Event> completed, onsets;
+  if (Status s = monitor_->add(gaze_sample(r), &completed, on_onset_ ? &onsets : nullptr); !s.ok())
     return Status::Error(events_.path() + ": analytics: " + s.message());
-  return write(completed);
+  if (Status s = write(completed); !s.ok()) return s;
+  for (const Event& e : onsets) on_onset_(e);
+  return Status::Ok();
 }
 
 Status SessionAnalytics::finish() {

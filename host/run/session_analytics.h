@@ -15,7 +15,8 @@
 namespace gazeflow {
 
 // valid = a pose and a gaze; zone = the gaze zone; eye_open = mean of the known eyes (NaN
-// when neither is known, which the monitor counts as open).
+// when neither is known, which the monitor counts as open); face, closure and the head
+// angles from the pose; the eye angles only from a frame whose eyes were measured.
 GazeSample gaze_sample(const FrameResult& r);
 
 class SessionAnalytics {
@@ -32,8 +33,13 @@ class SessionAnalytics {
 
   // Called with each event once it is in events.csv (gazeflow live publishes them).
   void set_event_listener(std::function<void(const Event&)> f) { on_event_ = std::move(f); }
+  // Called with each onset as its threshold is crossed (end_frame -1, the value so far; an
+  // unresponsive driver's escalations too). Onsets are not written to events.csv.
+  void set_onset_listener(std::function<void(const Event&)> f) { on_onset_ = std::move(f); }
 
   SessionStatistics statistics() const { return monitor_->statistics(); }
+  // The driver state after the last add() (docs/analytics.md "Driver state").
+  DriverState state() const { return monitor_->state(); }
   const GazeSummary& gaze() const { return gaze_; }
   const std::string& events_path() const { return events_.path(); }
   int events_written() const { return events_written_; }
@@ -46,7 +52,7 @@ class SessionAnalytics {
   GazeSummary gaze_;
   int events_written_ = 0;
   bool finished_ = false;
-  std::function<void(const Event&)> on_event_;
+  std::function<void(const Event&)> on_event_, on_onset_;
 };
 
 }  // namespace gazeflow

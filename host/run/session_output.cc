@@ -136,9 +136,15 @@ Status SessionOutput::write(const FrameResult& r) {
   }
   last_frame_ = r.frame;
   if (r.model_created && init_frame_ < 0) init_frame_ = r.frame;
-  if (Status s = write_row(to_pose_row(r), r.success, true); !s.ok()) return s;
+  PoseRow row = to_pose_row(r);
+  // The analytics first: the row carries the driver state after this frame.
+  if (analytics_) {
+    if (Status s = analytics_->add(r); !s.ok()) return s;
+    row.state = driver_state_name(analytics_->state());
+  }
+  if (Status s = write_row(row, r.success, true); !s.ok()) return s;
   last_state_ = r.state;
-  return analytics_ ? analytics_->add(r) : Status::Ok();
+  return Status::Ok();
 }
 
 Status SessionOutput::finish() { return analytics_ ? analytics_->finish() : Status::Ok(); }

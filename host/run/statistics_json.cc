@@ -32,6 +32,64 @@ void write_event_counts(json::JsonWriter& w, const std::map<std::string, int>& c
   w.end_object();
 }
 
+void write_blinks(json::JsonWriter& w, const BlinkParameters& b) {
+  w.key("blink_parameters").begin_object();
+  w.key("count").value(b.count);
+  w.key("rate_per_min").value(b.rate_per_min);
+  w.key("duration_mean_s").value(b.duration_mean_s);
+  w.key("duration_p90_s").value(b.duration_p90_s);
+  w.key("closing_mean_s").value(b.closing_mean_s);
+  w.key("reopening_mean_s").value(b.reopening_mean_s);
+  w.key("avr_mean_s").value(b.avr_mean_s);
+  w.key("long_share").value(b.long_share);
+  w.end_object();
+}
+
+// PERCLOS, blink parameters and fatigue counts (docs/analytics.md "Fatigue"); minutes and
+// episodes for the session only.
+void write_fatigue(json::JsonWriter& w, const FatigueStatistics& f, bool session) {
+  w.key("fatigue").begin_object();
+  w.key("perclos").value(f.perclos);
+  w.key("perclos_p70").value(f.perclos_p70);
+  w.key("closure_mean").value(f.closure_mean);
+  w.key("perclos_window_max").value(f.perclos_window_max);
+  w.key("closure_known_frames").value(f.closure_known_frames);
+  write_blinks(w, f.blinks);
+  w.key("microsleeps").value(f.microsleeps);
+  w.key("sleeps").value(f.sleeps);
+  w.key("nods").value(f.nods);
+  w.key("unresponsive").value(f.unresponsive);
+  w.key("closed_max_s").value(f.closed_max_s);
+  if (session) {
+    w.key("minutes").begin_array();
+    for (const FatigueMinute& m : f.minutes) {
+      w.begin_object();
+      w.key("minute").value(m.minute);
+      w.key("blinks").value(m.blinks);
+      w.key("blink_rate_per_min").value(m.blink_rate_per_min);
+      w.key("blink_duration_mean_s").value(m.blink_duration_mean_s);
+      w.key("long_blink_share").value(m.long_blink_share);
+      w.key("perclos").value(m.perclos);
+      w.end_object();
+    }
+    w.end_array();
+    w.key("episodes").begin_array();
+    for (const FatigueEpisode& e : f.episodes) {
+      w.begin_object();
+      w.key("kind").value(e.kind);
+      w.key("start_frame").value(e.start_frame);
+      w.key("start_s").value(e.start_s);
+      w.key("end_frame").value(e.end_frame);
+      w.key("end_s").value(e.end_s);
+      w.key("value").value(e.value);
+      w.key("head_drop_deg").value(e.head_drop_deg);
+      w.end_object();
+    }
+    w.end_array();
+  }
+  w.end_object();
+}
+
 }  // namespace
 
 void write_statistics_json(json::JsonWriter& w, const SessionStatistics& s) {
@@ -47,8 +105,11 @@ void write_statistics_json(json::JsonWriter& w, const SessionStatistics& s) {
   w.key("blinks").value(s.blinks);
   w.key("blink_rate_per_min").value(s.blink_rate_per_min);
   w.key("closed_s").value(s.closed_s);
+  w.key("perclos").value(s.fatigue.perclos);
+  w.key("perclos_window_max").value(s.fatigue.perclos_window_max);
   write_zones(w, s.zones);
   write_event_counts(w, s.event_counts);
+  write_fatigue(w, s.fatigue, true);
   w.key("tasks").begin_array();
   for (const TaskStats& t : s.tasks) {
     w.begin_object();
@@ -62,6 +123,7 @@ void write_statistics_json(json::JsonWriter& w, const SessionStatistics& s) {
     write_zones(w, t.zones);
     w.key("reaction_zone").value(t.reaction_zone);
     w.key("reaction_s").value(t.reaction_s);
+    write_fatigue(w, t.fatigue, false);
     w.end_object();
   }
   w.end_array();

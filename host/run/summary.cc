@@ -59,7 +59,12 @@ std::string summary_json(const RunSummary& s) {
   w.key("ba_last_rms_px").value(s.ba_last_rms_px);
   w.key("ba_stopped").value(s.ba_stopped);
   w.key("reregister").value(s.reregister);
-  if (s.statistics) write_statistics_json(w.key("statistics"), *s.statistics);
+  if (s.statistics) {
+    // The session's PERCLOS (P80 share, 0-1) at the top as well, the one fatigue figure
+    // most readers look for; the windowed values and the rest are in statistics.fatigue.
+    w.key("perclos").value(s.statistics->fatigue.perclos);
+    write_statistics_json(w.key("statistics"), *s.statistics);
+  }
   if (s.gaze) write_gaze_json(w.key("gaze"), *s.gaze);
   if (!s.error.empty()) w.key("error").value(s.error);
   if (!s.interrupted.empty()) w.key("interrupted").value(s.interrupted);

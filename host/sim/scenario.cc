@@ -202,7 +202,10 @@ void Scenario::build_sweeps(const std::string& name, double seconds, std::mt1993
 void Scenario::add_drowsiness(double seconds, std::mt19937* rng) {
   // A tired driver (REALISM.md "drowsiness"): three long closures (a microsleep of about
   // 1.4 s, one of about 2.2 s with the head sinking, one of about 3.4 s with a deeper nod,
-  // each reopening with the head jerking back), slow long blinks, and a spell of heavy lids.
+  // each reopening with the head jerking back), an unresponsive stare between the first two
+  // (eyes open, gaze and head frozen), slow long blinks, a spell of heavy lids, and lids that
+  // droop over the session. The draws of the closures, blinks and heavy lids come first, in
+  // their original order; the stare's and the droop's are appended after them.
   const double span = seconds - kFrontal;
   const double at[3] = {0.28, 0.55, 0.8}, hold_lo[3] = {1.2, 2.0, 3.2}, hold_hi[3] = {1.6, 2.4, 3.6};
   const double nod_lo[3] = {0, 12, 18}, nod_hi[3] = {0, 16, 24};
@@ -224,9 +227,50 @@ void Scenario::add_drowsiness(double seconds, std::mt19937* rng) {
     for (const Closure& c : closures_) clear = clear && (b.t0 + b.duration < c.t0 || b.t0 > c.end());
     if (clear) blinks_.push_back(b);
   }
-  const double heavy = kFrontal + span * uniform(rng, 0.38, 0.44);
+  // Heavy lids between the second and the third closure (at 64-70 % of the span), clear of
+  // the stare; they may run into the third closure (the lids sag, then shut).
+  const double heavy = kFrontal + span * (uniform(rng, 0.38, 0.44) + 0.26);
   open_.move(heavy, 1.0, uniform(rng, 0.6, 0.7));
   open_.move(heavy + uniform(rng, 2.5, 3.5), 0.8, 1.0);
+
+  // The unresponsive stare: 4-5 s centred at 42 % of the span, its ramps kept 0.3 s clear of
+  // the first and second closures (shortened to fit; none when less than 2 s would be left).
+  Stare st;
+  const double want = uniform(rng, 4.0, 5.0);
+  double lo = kFrontal + 1.0 + st.ramp_in, hi = seconds - 1.0 - st.ramp_out;
+  const double centre = kFrontal + span * 0.42;
+  for (const Closure& c : closures_) {
+    if (c.end() <= centre) lo = std::max(lo, c.end() + 0.3 + st.ramp_in);
+    else hi = std::min(hi, c.t0 - 0.3 - st.ramp_out);
+  }
+  const double d = std::min(want, hi - lo);
+  if (d >= 2.0) {
+    st.t0 = std::clamp(centre - d / 2, lo, hi - d);
+    st.t1 = st.t0 + d;
+    stare_ = st;
+    // The eyes stay open through it: no blink starts or ends in the stare or its ramps.
+    std::erase_if(blinks_, [&](const Blink& b) {
+      return b.t0 + b.duration > st.t0 - st.ramp_in && b.t0 < st.t1 + st.ramp_out;
+    });
+    // Nor does a hand move over the face then: a pass that would overlap it comes 0.5 s after
+    // it, or after the closure it would then cross (a sleeping driver does not lift a hand);
+    // dropped when it would not end 0.5 s before the end.
+    std::vector<HandPass> kept;
+    for (HandPass h : hands_) {
+      const double span_h = h.duration + h.hold;
+      auto crosses = [&](double a, double b) { return h.t0 + span_h > a - 0.3 && h.t0 < b + 0.3; };
+      if (crosses(st.t0 - st.ramp_in, st.t1 + st.ramp_out)) {
+        h.t0 = st.t1 + st.ramp_out + 0.5;
+        for (const Closure& c : closures_)  // in time order
+          if (crosses(c.t0, c.end())) h.t0 = c.end() + 0.5;
+        if (h.t0 + span_h + 0.5 > seconds) continue;
+      }
+      kept.push_back(h);
+    }
+    hands_ = std::move(kept);
+  }
+  // The lids droop: 17-23 % lower at the end of the session.
+  droop_ = uniform(rng, 0.17, 0.23);
 }
 
 void Scenario::add_phone_call(double seconds, std::mt19937* rng) {
@@ -519,6 +563,26 @@ void Scenario::build_soak(double seconds, double fps, const std::vector<Zone>& z
 }
 
 SceneState Scenario::at(double t) const {
+  if (!stare_.active() || t < stare_.t0 - stare_.ramp_in || t > stare_.t1 + stare_.ramp_out)
+    return moving_at(t);
+  // Within the stare and its ramps: the pose and eye angles between those frozen at t0 and
+  // the scenario's own, weighted by w (0 = frozen); lids, hand and light go on.
+  SceneState s = moving_at(t);
+  const SceneState f = moving_at(stare_.t0);
+  double w = 0;
+  if (t < stare_.t0) w = 1 - min_jerk((t - (stare_.t0 - stare_.ramp_in)) / stare_.ramp_in);
+  else if (t > stare_.t1) w = min_jerk((t - stare_.t1) / stare_.ramp_out);
+  auto mix = [w](double frozen, double moving) { return w == 0 ? frozen : frozen + w * (moving - frozen); };
+  s.head.yaw_deg = mix(f.head.yaw_deg, s.head.yaw_deg);
+  s.head.pitch_deg = mix(f.head.pitch_deg, s.head.pitch_deg);
+  s.head.roll_deg = mix(f.head.roll_deg, s.head.roll_deg);
+  for (int i = 0; i < 3; ++i) s.head_t[i] = mix(f.head_t[i], s.head_t[i]);
+  s.eye_yaw_deg = mix(f.eye_yaw_deg, s.eye_yaw_deg);
+  s.eye_pitch_deg = mix(f.eye_pitch_deg, s.eye_pitch_deg);
+  return s;
+}
+
+SceneState Scenario::moving_at(double t) const {
   SceneState s;
   const double fade = std::clamp((t - kFrontal) / 1.0, 0.0, 1.0);  // sway after the start
   s.head.yaw_deg = yaw_.at(t) + fade * sway_[3].at(t);
@@ -538,8 +602,13 @@ SceneState Scenario::at(double t) const {
     s.eye_yaw_deg = eye_yaw_.at(t);
     s.eye_pitch_deg = eye_pitch_.at(t);
   }
+  double open = open_.at(t);
+  if (droop_ > 0) {  // `drowsy`: the lid's open position sinks over the session
+    const double u = std::clamp((t - kFrontal) / (duration_ - kFrontal), 0.0, 1.0);
+    open = std::min(open, 1 - droop_ * u * u * (3 - 2 * u));
+  }
   s.eye_open = std::clamp(
-      open_.at(t) * (1 - std::max(blink_closure(blinks_, t), long_closure(closures_, t))), 0.0, 1.0);
+      open * (1 - std::max(blink_closure(blinks_, t), long_closure(closures_, t))), 0.0, 1.0);
   for (const auto& h : hands_) {
     if (t < h.t0 || t > h.t0 + h.duration + h.hold) continue;
     double u, rest = 0;  // rest: weight of the tremor while the hand rests

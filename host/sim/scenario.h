@@ -10,7 +10,8 @@
 //                 drowsy half-closed eyes (30 s)
 //   drowsy        driving (the same head and gaze for the same seed) by a tired driver: long
 //                 closures of ~1.4, ~2.2 and ~3.4 s, the longer two with the head nodding,
-//                 slow long blinks, a spell of heavy lids (30 s)
+//                 an unresponsive stare of ~4-5 s (eyes open, gaze and head frozen), slow
+//                 long blinks, a spell of heavy lids, lids drooping over the session (30 s)
 //   fast          head turns up to 200 deg/s (10 s)
 //   talking       driving (the same head, gaze and light for the same seed) on a phone call:
 //                 talking spells (jaw at 3-6 syllables/s), smiles, raised brows (30 s)
@@ -90,6 +91,16 @@ class Scenario {
   SceneState at(double t) const;
   // The hard cases, in time order (empty but for `soak`).
   const std::vector<SceneEvent>& events() const { return events_; }
+  // `drowsy`'s long closures, in time order (empty for the other scenarios).
+  const std::vector<Closure>& closures() const { return closures_; }
+  // An unresponsive stare (`drowsy`): head pose and eye angles slow to a stop over
+  // [t0 - ramp_in, t0], are held exactly over [t0, t1] (no sway), the eyes open and unblinking,
+  // and come back to the scenario's motion over [t1, t1 + ramp_out].
+  struct Stare {
+    double t0 = 0, t1 = 0, ramp_in = 0.4, ramp_out = 0.6;
+    bool active() const { return t1 > t0; }
+  };
+  const Stare& stare() const { return stare_; }
 
  private:
   Scenario() = default;
@@ -114,6 +125,8 @@ class Scenario {
   void add_hand_hold(double t0, double duration, double hold, std::mt19937* rng);
   void add_phone_call(double seconds, std::mt19937* rng);
   void add_drowsiness(double seconds, std::mt19937* rng);
+  // at() without the stare.
+  SceneState moving_at(double t) const;
 
   double duration_ = 12, brightness_ = 80, exposure_ms_ = 8;
   cv::Vec3d head0_{0, 0, 750}, gaze_origin_{0, 0, 0}, sun_dir_{0.6, -0.5, -0.62};
@@ -123,6 +136,10 @@ class Scenario {
   Wobble sway_[6];  // x, y, z mm; yaw, pitch, roll deg
   std::vector<Blink> blinks_;
   std::vector<Closure> closures_;
+  Stare stare_;
+  // `drowsy`: the upper lid's open position sinks from 1 to 1 - droop_ over the session
+  // (a smooth step from the end of the frontal start to the end); eye_open is at most that.
+  double droop_ = 0;
   struct HandPass {
     double t0, duration;
     cv::Vec3d from, via, to;

@@ -292,6 +292,8 @@ TruthRow Simulator::truth(int frame) const {
   r.tx_mm = s.head_t[0], r.ty_mm = s.head_t[1], r.tz_mm = s.head_t[2];
   r.eye_yaw_deg = s.eye_yaw_deg, r.eye_pitch_deg = s.eye_pitch_deg;
   r.eye_open = s.eye_open;
+  // Both eyes are rendered with the same lids (SceneState::eye_open), so they share the closure.
+  r.closure_right = r.closure_left = 1 - s.eye_open;
   cv::Matx33d R;
   cv::Vec3d t;
   head_pose(s, &R, &t);

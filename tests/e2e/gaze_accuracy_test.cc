@@ -1,6 +1,9 @@
 // Accuracy floors of the gaze chain (chapter 6) on simulator sessions: fixation zones, gaze
 // direction, eye openness and blinks. Floors sit about 1.5x the error (or halfway from the
 // measured score to 0) measured when they were set, given beside them.
+#include <cmath>
+
+#include "engine/analytics/event.h"
 #include "tests/e2e/e2e_session.h"
 
 namespace gazeflow::e2e {
@@ -19,6 +22,10 @@ TEST(GazeAccuracy, DrivingZonesGazeAndBlinks) {
   EXPECT_GE(r.report.blinks.recall, 0.8);             // 1.00 (5 blinks)
   EXPECT_GE(r.report.blinks.precision, 0.8);          // 1.00
   EXPECT_LT(r.report.eye_open.mean_abs_err, 0.17);    // 0.112
+  // An alert driver: no microsleep, sleep, nod or unresponsive event (docs/analytics.md).
+  ASSERT_TRUE(r.report.fatigue.available);
+  EXPECT_EQ(r.report.fatigue.false_alarms, 0);
+  EXPECT_LT(r.report.fatigue.closure.mean_abs_err, 0.2);  // 0.132 (15 s at seed 1)
 }
 
 // night: very low light, headlight flashes, hands over the face, drowsy eyes (first 10 s).
@@ -79,6 +86,35 @@ TEST(GazeAccuracy, EyesMeasuredAgainAfterEachLongClosure) {
   EXPECT_EQ(closures, 2);
   std::printf("lids shut: %d frames, %d of them measured as open eyes\n", shut, shut_as_eyes);
   EXPECT_LE(shut_as_eyes, shut * 12 / 100) << shut_as_eyes << " of " << shut;  // 10 of 128
+}
+
+const FatigueEventMatch* match_of(const FatigueEval& f, const std::string& kind) {
+  for (const FatigueEventMatch& m : f.events)
+    if (m.kind == kind) return &m;
+  return nullptr;
+}
+
+// drowsy, the whole 30 s: a 1.5 s and a 2.5 s microsleep, a 3.6 s sleep with a nod, a 4.3 s
+// unresponsive stare, heavy and drooping lids. The lid closure (docs/gaze.md "Lid closure")
+// through the fatigue analytics (docs/analytics.md "Fatigue") finds each event as the truth
+// gives it (onset within 0.3 s, duration within 20 %) and invents none.
+TEST(FatigueAccuracy, DrowsyMicrosleepsSleepAndUnresponsive) {
+  SimOptions so;
+  so.scenario = "drowsy";
+  so.seconds = 30;
+  const E2eRun r = run_frames(so, 0, 900);
+  const FatigueEval& f = r.report.fatigue;
+  ASSERT_TRUE(f.available);
+  for (const char* kind : {event_kind::kMicrosleep, event_kind::kSleep, event_kind::kUnresponsive}) {
+    const FatigueEventMatch* m = match_of(f, kind);
+    ASSERT_NE(m, nullptr) << kind;
+    EXPECT_GE(m->truth, 1) << kind;
+    EXPECT_GE(m->recall, 0.95) << kind;     // 1.00 (2 microsleeps, 1 sleep, 1 unresponsive)
+    EXPECT_GE(m->precision, 0.95) << kind;  // 1.00
+  }
+  EXPECT_EQ(f.false_alarms, 0);
+  EXPECT_LT(std::abs(f.perclos.session_diff_points), 3.0);  // -1.0 points (27.7 % true)
+  EXPECT_LT(f.closure.mean_abs_err, 0.15);                  // 0.101
 }
 
 }  // namespace

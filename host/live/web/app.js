@@ -5,9 +5,16 @@
 
 const rigs = new Map();  // name -> {card, pose, status, events, trace, dirty}
 const traceSeconds = 10;
+// The driver states of poses.csv's `state` column (docs/analytics.md "Driver state").
+const driverStates = ["alert", "distracted", "drowsy", "asleep", "unresponsive", "unknown"];
+// Fatigue event kinds (docs/analytics.md "Fatigue"): kept in the card's history ahead of the
+// blinks, which come every few seconds and would push them out.
+const fatigueKinds = ["microsleep", "sleep", "nod", "unresponsive", "perclos_high"];
+const historyLength = 6;
 
 function el(card, cls) { return card.querySelector("." + cls); }
 function fmt(v, digits) { return v === null || v === undefined ? "–" : Number(v).toFixed(digits); }
+function known(v) { return typeof v === "number" && Number.isFinite(v); }
 
 function rig(name) {
   let r = rigs.get(name);
@@ -37,10 +44,47 @@ function onMessage(topic, payload, root) {
   } else if (parts[1] === "status") {
     r.status = msg;
   } else if (parts[1] === "event") {
-    r.events.unshift(msg);
-    r.events.length = Math.min(r.events.length, 5);
+    addEvent(r.events, msg);
   }
   r.dirty = true;
+}
+
+// An event message is an onset while it has no end (end_s null: still open, the value so
+// far), and an unresponsive onset repeats as it escalates; the same kind and start frame is
+// one event, so a later message (an escalation, the completed event) replaces the entry.
+function addEvent(events, msg) {
+  const same = events.findIndex(e => e.kind === msg.kind && e.start_frame === msg.start_frame);
+  if (same >= 0) events.splice(same, 1);
+  events.unshift(msg);
+  while (events.length > historyLength) {
+    let drop = -1;
+    for (let i = events.length - 1; i >= 0 && drop < 0; --i)
+      if (!fatigueKinds.includes(events[i].kind)) drop = i;
+    events.splice(drop >= 0 ? drop : events.length - 1, 1);
+  }
+}
+
+function eventText(e) {
+  const open = !known(e.end_s);
+  let t = `${e.kind}${e.zone ? " (" + e.zone + ")" : ""} at ${fmt(e.start_s, 1)} s, `;
+  t += open ? `ongoing (${fmt(e.value, 1)} s so far)` : `${fmt(e.end_s - e.start_s, 2)} s`;
+  if (e.kind === "nod" && known(e.value)) t += `, head drop ${fmt(e.value, 0)}°`;
+  if (e.kind === "perclos_high" && known(e.value)) t += `, PERCLOS ${fmt(100 * e.value, 0)} %`;
+  return t;
+}
+
+function drawDriver(c, p, s) {
+  const state = p && driverStates.includes(p.state) ? p.state : "none";
+  const box = el(c, "driver");
+  box.className = "driver " + state + (s && s.state !== "running" && s.state !== "starting" ? " stale" : "");
+  el(c, "driver-state").textContent = state === "none" ? "–" : state;
+  c.classList.remove(...driverStates.map(d => "driver-" + d));
+  if (state !== "none") c.classList.add("driver-" + state);
+  const closure = p && known(p.closure) ? Math.max(0, Math.min(1, p.closure)) : null;
+  const fill = el(c, "closure-fill");
+  fill.style.width = (closure === null ? 0 : Math.round(1000 * closure) / 10) + "%";
+  fill.className = "closure-fill" + (closure >= 0.8 ? " shut" : closure >= 0.7 ? " closed" : "");
+  el(c, "closure-value").textContent = closure === null ? "–" : fmt(100 * closure, 0) + " %";
 }
 
 function drawTrace(canvas, trace) {
@@ -82,10 +126,12 @@ function render() {
       el(c, "dropped").textContent = s.dropped ?? "–";
       c.title = s.error || "";
     }
+    drawDriver(c, p, s);
     const list = el(c, "events");
     list.replaceChildren(...r.events.map(e => {
       const li = document.createElement("li");
-      li.textContent = `${e.kind}${e.zone ? " (" + e.zone + ")" : ""} at ${fmt(e.start_s, 1)} s, ${fmt(e.end_s - e.start_s, 2)} s`;
+      li.textContent = eventText(e);
+      if (fatigueKinds.includes(e.kind)) li.className = "fatigue " + e.kind + (known(e.end_s) ? "" : " open");
       return li;
     }));
     drawTrace(el(c, "trace"), r.trace);

@@ -39,7 +39,7 @@ def test_run_returns_the_cli_rows_as_a_dataframe(session, tmp_path):
     got = gazeflow.run(session, tmp_path / "py", backend="cpu")
     assert list(got.columns) == list(expected.columns)
     assert len(got) == len(expected) == FRAMES
-    numeric = [c for c in expected.columns if c not in ("zone", "gaze_source")]
+    numeric = [c for c in expected.columns if c not in ("zone", "gaze_source", "state")]
     np.testing.assert_allclose(got[numeric].to_numpy(float), expected[numeric].to_numpy(float),
                                rtol=0, atol=1e-9, equal_nan=True)
     assert (got["zone"].fillna("") == expected["zone"].fillna("")).all()

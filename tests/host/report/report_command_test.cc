@@ -3,6 +3,8 @@
 // report; --batch writes an overview linked to each session's report.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/host/run/cli_fixture.h"
@@ -42,9 +44,11 @@ TEST_F(ReportCommand, SessionReportDrawsEveryChartInChromium) {
   std::ofstream(tasks) << "label,start_s,end_s,zone\nmerge,0.2,1.0,road_center\nmirror,1.0,1.5,mirror_left\n";
   ASSERT_EQ(gazeflow("run " + session_ + " -o " + out.string() + " --backend cpu --tasks " +
                      tasks.string()).code, 0);
-  // 45 frames make no distraction event; two, appended, give the events timeline its marks.
+  // 45 frames make no distraction or fatigue event; these, appended, give the events
+  // timeline and the fatigue chart their marks.
   std::ofstream(out / "events.csv", std::ios::app)
-      << "10,0.333333,12,0.433333,blink,,0.1\n20,0.666667,40,1.366667,off_road_glance,phone,0.7\n";
+      << "10,0.333333,12,0.433333,blink,,0.1\n20,0.666667,40,1.366667,off_road_glance,phone,0.7\n"
+      << "5,0.166667,34,1.166667,microsleep,,1.0\n8,0.266667,30,1.033333,nod,,12.5\n";
   const Result r = gazeflow("report " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + (out / "report.html").string()), std::string::npos) << r.out;
@@ -53,16 +57,53 @@ TEST_F(ReportCommand, SessionReportDrawsEveryChartInChromium) {
   EXPECT_NE(html.find("Evaluation against the ground truth"), std::string::npos);
   EXPECT_NE(html.find("<td>merge</td>"), std::string::npos);  // the task table
   EXPECT_NE(html.find("<td>mirror</td>"), std::string::npos);
+  // The fatigue section: the closure chart (poses.csv has the closure column) and its table.
+  EXPECT_NE(html.find("<div class=\"chart\" data-chart=\"fatigue\"></div>"), std::string::npos);
+  EXPECT_NE(html.find("<th>PERCLOS (P80)</th>"), std::string::npos);
+  EXPECT_NE(html.find("\"fatigue_events\":{\"csv\":\"start,end,kind,value\\n0.167,1.167,microsleep,1\\n"
+                      "0.267,1.033,nod,12.5\\n\""),
+            std::string::npos);
+  EXPECT_NE(html.find(",closure,perclos,perclos_start\\n"), std::string::npos);
 
   const fs::path shot = fs::path(GAZEFLOW_BINARY).parent_path() / "report_session.png";
   const json j = chromium(out / "report.html", shot, root_ / "chromium.json");
   expect_drawn(j);
-  EXPECT_EQ(j["sections"], json({"head", "tracking", "zones", "tasks", "events", "evaluation", "settings"}));
-  for (const char* id : {"head", "tracking", "dwell", "prc", "events", "eval_rotation", "eval_errors",
-                         "eval_histogram"})
+  EXPECT_EQ(j["sections"],
+            json({"head", "tracking", "zones", "tasks", "events", "fatigue", "evaluation", "settings"}));
+  for (const char* id : {"head", "tracking", "dwell", "prc", "events", "fatigue", "eval_rotation",
+                         "eval_errors", "eval_histogram"})
     EXPECT_TRUE(std::find(j["ids"].begin(), j["ids"].end(), id) != j["ids"].end()) << id << j.dump();
   EXPECT_GT(fs::file_size(shot), 50000u);
   std::fprintf(stderr, "chromium: %s\n", j.dump().c_str());
+}
+
+// A poses.csv written before gazeflow measured fatigue ends at eye_pitch_deg: no closure, no
+// state. Its report is written and drawn all the same, with no fatigue chart.
+TEST_F(ReportCommand, OlderPosesWithoutClosureStillGiveAReport) {
+  ASSERT_EQ(::access("/usr/bin/chromium", X_OK), 0) << "scripts/setup installs chromium";
+  const fs::path out = root_ / "older";
+  ASSERT_EQ(gazeflow("run " + session_ + " -o " + out.string() + " --backend cpu --max-frames 20").code, 0);
+  std::istringstream in(slurp(out / "poses.csv"));
+  std::string older, line;
+  while (std::getline(in, line)) {
+    size_t cut = 0;
+    for (int i = 0; i < 25 && cut != std::string::npos; ++i) cut = line.find(',', cut + (i > 0));
+    ASSERT_NE(cut, std::string::npos) << line;
+    older += line.substr(0, cut) + "\n";
+  }
+  ASSERT_EQ(older.substr(0, older.find('\n')).substr(older.find("gaze_source")),
+            "gaze_source,eye_yaw_deg,eye_pitch_deg");
+  std::ofstream(out / "poses.csv", std::ios::trunc) << older;
+  const Result r = gazeflow("report " + out.string() + " --no-eval");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string html = slurp(out / "report.html");
+  EXPECT_EQ(html.find("data-chart=\"fatigue\""), std::string::npos);
+  EXPECT_EQ(html.find("closure,perclos"), std::string::npos);
+  EXPECT_NE(html.find("no <code>closure</code> and <code>state</code> columns"), std::string::npos);
+  const json j = chromium(out / "report.html", root_ / "older.png", root_ / "chromium_older.json");
+  expect_drawn(j);
+  EXPECT_TRUE(std::find(j["sections"].begin(), j["sections"].end(), "fatigue") != j["sections"].end());
+  EXPECT_TRUE(std::find(j["ids"].begin(), j["ids"].end(), "fatigue") == j["ids"].end()) << j.dump();
 }
 
 TEST_F(ReportCommand, WithoutTruthTheReportSaysWhy) {
@@ -151,11 +192,13 @@ TEST_F(ReportCommand, BatchOverviewLinksEachSessionsReport) {
   EXPECT_NE(html.find("<a href=\"./drive/report.html\">drive</a>"), std::string::npos);
   EXPECT_NE(html.find("<a href=\"./second/report.html\">second</a>"), std::string::npos);
   EXPECT_NE(html.find("class=\"status-failed\">failed</td>"), std::string::npos);
+  EXPECT_NE(html.find("<th>PERCLOS (%)</th><th>microsleeps</th>"), std::string::npos);
   const fs::path shot = fs::path(GAZEFLOW_BINARY).parent_path() / "report_batch.png";
   const json j = chromium(root / "report.html", shot, root_ / "chromium_batch.json");
   expect_drawn(j);
   EXPECT_EQ(j["sections"][0], "sessions");
   EXPECT_EQ(j["sections"][1], "prc");  // events only where a session had one
+  EXPECT_TRUE(std::find(j["ids"].begin(), j["ids"].end(), "batch_perclos") != j["ids"].end()) << j.dump();
   const json s = chromium(root / "second" / "report.html", root_ / "s.png", root_ / "chromium_s.json");
   expect_drawn(s);
 

@@ -53,6 +53,8 @@ FrameResult frame(int i, const std::string& zone, double open = 0.9,
   r.time_s = i / 30.0;
   r.success = true;
   r.state = TrackerState::kTracking;
+  // A driver's head keeps moving: a still one for 3 s is an unresponsive driver.
+  r.rotation.yaw_deg = 10 * std::sin(i / 10.0);
   r.gaze.source = source;
   r.gaze.zone_name = zone;
   r.gaze.eye_open[0] = r.gaze.eye_open[1] = open;
@@ -116,6 +118,13 @@ TEST(SessionAnalytics, EventsAndStatisticsThroughTheOutput) {
   EXPECT_EQ(csv[1], "20,0.666667,22,0.766667,blink,,0.100000");
   EXPECT_EQ(csv[2], "60,2.000000,134,4.500000,off_road_glance,mirror_left,2.500000");
   EXPECT_EQ(out.analytics()->events_written(), 2);
+  // Each row carries the driver state after its frame: looking at the mirror for 2.5 s is
+  // a distracted driver, the frame without a pose an unknown one.
+  const std::vector<std::string> poses = lines(out.poses_path());
+  ASSERT_EQ(poses.size(), 136u);
+  EXPECT_EQ(poses[1].substr(poses[1].rfind(',') + 1), "alert");
+  EXPECT_EQ(poses[11].substr(poses[11].rfind(',') + 1), "unknown");
+  EXPECT_EQ(poses[135].substr(poses[135].rfind(',') + 1), "distracted");
 
   RunSummary sum;
   sum.statistics = out.analytics()->statistics();

@@ -2,7 +2,8 @@
 // brows after a neutral start, with driving's head motion; `pitch_wide` reaches +-45 pitch
 // and the yaw-pitch corners; `sweep_repeat` sweeps three times with frontal holds; the
 // expression scale; the older scenarios have no expressions at all; `drowsy` closes the eyes
-// for long, nodding, over driving's head.
+// for long, nodding, over driving's head, stares unresponsive between the first two closures
+// and its lids droop over the session.
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -210,8 +211,145 @@ TEST(SimDrowsy, ThreeLongClosuresTwoWithNodsOverDrivingsHead) {
     EXPECT_GT(nod, 10) << k;
     EXPECT_NEAR(sc->at(end + 0.5).head.pitch_deg, drive->at(end + 0.5).head.pitch_deg, 0.5) << k;
   }
-  for (double t = 0; t < sc->duration_s(); t += 0.05)
+  // Yaw is driving's but for the unresponsive stare and its ramps (tested below).
+  const Scenario::Stare st = sc->stare();
+  ASSERT_TRUE(st.active());
+  for (double t = 0; t < sc->duration_s(); t += 0.05) {
+    if (t >= st.t0 - st.ramp_in && t <= st.t1 + st.ramp_out) continue;
     ASSERT_DOUBLE_EQ(sc->at(t).head.yaw_deg, drive->at(t).head.yaw_deg) << t;
+  }
+}
+
+// Runs where the whole pose (head rotation and position, eye angles) stays exactly the same
+// from one sample (every 10 ms) to the next, at least `min_s` long.
+std::vector<std::pair<double, double>> frozen_runs(const Scenario& sc, double min_s) {
+  std::vector<std::pair<double, double>> out;
+  auto same = [](const SceneState& a, const SceneState& b) {
+    return a.head.yaw_deg == b.head.yaw_deg && a.head.pitch_deg == b.head.pitch_deg &&
+           a.head.roll_deg == b.head.roll_deg && a.head_t == b.head_t &&
+           a.eye_yaw_deg == b.eye_yaw_deg && a.eye_pitch_deg == b.eye_pitch_deg;
+  };
+  double start = 0;
+  SceneState prev = sc.at(0);
+  for (double t = 0.01; t <= sc.duration_s() + 1e-9; t += 0.01) {
+    const SceneState s = sc.at(t);
+    if (!same(s, prev)) {
+      if (t - 0.01 - start >= min_s) out.push_back({start, t - 0.01});
+      start = t;
+    }
+    prev = s;
+  }
+  if (sc.duration_s() - start >= min_s) out.push_back({start, sc.duration_s()});
+  return out;
+}
+
+TEST(SimDrowsy, UnresponsiveStareBetweenTheFirstTwoClosures) {
+  // Seed 1: the stare is 4-5 s long, centred near 42 % of the span (pushed towards the middle
+  // of the gap between the first and second closures); the whole pose is frozen (the first
+  // 1.2 s are frontal and still too).
+  const auto sc = make("drowsy");
+  const auto drive = make("driving");
+  const auto runs = frozen_runs(*sc, 1.0);
+  for (const Closure& c : sc->closures())
+    std::printf("closure %.2f .. %.2f s (shut %.2f s, nod %.1f deg)\n", c.t0, c.end(), c.hold, c.nod_deg);
+  for (const auto& r : runs) std::printf("still %.2f .. %.2f s\n", r.first, r.second);
+  ASSERT_EQ(runs.size(), 2u);  // the frontal start, then the stare
+  EXPECT_LT(runs[0].first, 0.01);
+  const auto [t0, t1] = runs[1];
+  std::printf("stare %.2f .. %.2f s (%.2f s)\n", t0, t1, t1 - t0);
+  EXPECT_GE(t1 - t0, 3.95);
+  EXPECT_LE(t1 - t0, 5.05);
+  EXPECT_NEAR(0.5 * (t0 + t1), 1.2 + 0.42 * 28.8, 1.5);
+  const Scenario::Stare st = sc->stare();
+  EXPECT_NEAR(st.t0, t0, 0.011);
+  EXPECT_NEAR(st.t1, t1, 0.011);
+  // Clear of the long closures, with the eyes open and unblinking, no hand over the face.
+  ASSERT_EQ(sc->closures().size(), 3u);
+  EXPECT_GT(t0 - st.ramp_in, sc->closures()[0].end() + 0.25);
+  EXPECT_LT(t1 + st.ramp_out, sc->closures()[1].t0 - 0.25);
+  for (double t = t0 - st.ramp_in; t <= t1 + st.ramp_out; t += 0.01) {
+    const SceneState s = sc->at(t);
+    ASSERT_GT(s.eye_open, 0.75) << t;
+    ASSERT_LT(s.eye_open, 0.95) << t;  // the lids have drooped by then
+    ASSERT_FALSE(s.hand) << t;
+  }
+  // Before the stare the driver moved (driving's glances); after it, the driver recovers:
+  // driving's motion again once the ramp is over (until the next closure nods the head), and
+  // continuous through the ramps.
+  double moved = 0;
+  for (double t = t0 - 3; t < t0 - st.ramp_in; t += 0.01)
+    moved = std::max(moved, std::abs(sc->at(t).head.yaw_deg - sc->at(t0).head.yaw_deg));
+  EXPECT_GT(moved, 0.3);
+  ASSERT_GT(sc->closures()[1].t0 - (t1 + st.ramp_out), 0.25);
+  for (double t = t1 + st.ramp_out + 0.01; t < sc->closures()[1].t0; t += 0.01) {
+    ASSERT_EQ(sc->at(t).head.yaw_deg, drive->at(t).head.yaw_deg) << t;
+    ASSERT_EQ(sc->at(t).eye_yaw_deg, drive->at(t).eye_yaw_deg) << t;
+  }
+  for (double t = t0 - st.ramp_in - 0.1; t < t1 + st.ramp_out + 0.1; t += 0.002) {
+    const SceneState a = sc->at(t), b = sc->at(t + 0.002);
+    ASSERT_LT(std::abs(a.head.yaw_deg - b.head.yaw_deg), 0.5) << t;
+    ASSERT_LT(std::abs(a.eye_yaw_deg - b.eye_yaw_deg), 1.0) << t;
+  }
+  // driving's hand pass (seed 1: over the stare) comes after it, clear of the closures too.
+  double hand_from = -1;
+  for (double t = 0; t < sc->duration_s(); t += 0.01) {
+    if (!sc->at(t).hand) continue;
+    if (hand_from < 0) hand_from = t;
+    for (const Closure& c : sc->closures()) ASSERT_FALSE(t >= c.t0 && t <= c.end()) << t;
+  }
+  bool drive_hand = false;  // driving's pass is near the stare, drowsy's after it
+  for (double t = t0 - st.ramp_in - 0.3; t <= t1 + st.ramp_out + 0.3; t += 0.01)
+    drive_hand |= drive->at(t).hand;
+  EXPECT_TRUE(drive_hand);
+  EXPECT_GT(hand_from, t1 + st.ramp_out);
+  // Other seeds have a stare of at least 2 s, clear of the closures, or none at all.
+  for (uint32_t seed = 2; seed <= 12; ++seed) {
+    const auto o = make("drowsy", 1, seed);
+    const Scenario::Stare s = o->stare();
+    if (!s.active()) continue;
+    EXPECT_GE(s.t1 - s.t0, 2.0) << seed;
+    for (const Closure& c : o->closures())
+      EXPECT_TRUE(s.t1 + s.ramp_out < c.t0 || s.t0 - s.ramp_in > c.end()) << seed;
+  }
+  // Only drowsy stares.
+  for (const auto& name : sim_scenario_names())
+    if (name != "drowsy") EXPECT_FALSE(make(name.c_str())->stare().active()) << name;
+}
+
+TEST(SimDrowsy, LidsDroopOverTheSessionOpenFramesStayBelowHalfClosed) {
+  const auto sc = make("drowsy");
+  auto open_level = [&](double from, double to) {  // the widest opening in [from, to]
+    double m = 0;
+    for (double t = from; t <= to; t += 0.01) m = std::max(m, sc->at(t).eye_open);
+    return m;
+  };
+  EXPECT_GE(open_level(1.2, 3.2), 0.99);
+  const double end = open_level(sc->duration_s() - 0.8, sc->duration_s());
+  std::printf("open level at the end %.3f\n", end);
+  EXPECT_GT(end, 0.75);
+  EXPECT_LT(end, 0.85);
+  // Halfway the lid has sunk about half as much (a smooth step).
+  EXPECT_NEAR(open_level(14.5, 16.0), 1 - (1 - end) / 2, 0.05);
+  // Every frame more than half closed is part of a blink or a closure: within 0.8 s (the
+  // slowest blink) of the lids meeting.
+  const double dt = 1.0 / 30;
+  std::vector<double> open;
+  for (double t = 0; t < sc->duration_s(); t += dt) open.push_back(sc->at(t).eye_open);
+  const int reach = static_cast<int>(0.8 / dt);
+  for (size_t i = 0; i < open.size(); ++i) {
+    if (open[i] >= 0.5) continue;
+    bool shut = false;
+    for (int k = -reach; k <= reach && !shut; ++k) {
+      const long j = static_cast<long>(i) + k;
+      shut = j >= 0 && j < static_cast<long>(open.size()) && open[j] < 0.05;
+    }
+    EXPECT_TRUE(shut) << "eye_open " << open[i] << " at " << i * dt << " s";
+  }
+  // driving's lids do not droop.
+  const auto drive = make("driving");
+  double drive_end = 0;
+  for (double t = 29.2; t <= 30; t += 0.01) drive_end = std::max(drive_end, drive->at(t).eye_open);
+  EXPECT_EQ(drive_end, 1.0);
 }
 
 TEST(SimSweepRepeat, ThreeFullYawSweepsWithFrontalHoldsBetween) {

@@ -79,12 +79,25 @@ TEST(SimSession, WritesFilesThatReadBack) {
   std::vector<TruthRow> rows;
   ASSERT_TRUE(read_truth_csv(dir + "/truth.csv", &rows).ok());
   ASSERT_EQ(static_cast<int>(rows.size()), 60);
+  {
+    std::ifstream in(dir + "/truth.csv");
+    std::string header, row0;
+    std::getline(in, header);
+    std::getline(in, row0);
+    EXPECT_EQ(header, std::string(kTruthBaseHeader) + ",closure_right,closure_left");
+    EXPECT_EQ(row0.substr(row0.size() - 6), ",0,0,0");  // not occluded, both eyes open
+  }
   for (int f : {0, 59}) {
     const TruthRow t = sim->truth(f);
     EXPECT_EQ(rows[f].frame, f);
     EXPECT_NEAR(rows[f].yaw_deg, t.yaw_deg, 1e-6);
     EXPECT_NEAR(rows[f].tz_mm, t.tz_mm, 1e-6);
     EXPECT_EQ(rows[f].zone, t.zone);
+    // Both eyes share the lids: closure = 1 - eye_open, per eye.
+    EXPECT_NEAR(rows[f].closure_right, 1 - t.eye_open, 1e-9);
+    EXPECT_NEAR(rows[f].closure_left, 1 - t.eye_open, 1e-9);
+    EXPECT_EQ(t.closure_right, 1 - t.eye_open);
+    EXPECT_EQ(t.closure_left, t.closure_right);
     cv::Mat img = cv::imread(dir + "/right/" + cv::format("%06d.png", f), cv::IMREAD_UNCHANGED);
     ASSERT_FALSE(img.empty());
     EXPECT_EQ(img.type(), CV_8UC1);

@@ -1,7 +1,10 @@
 // Drives the instructor page in headless Chromium (puppeteer-core) for LivePage's test:
 // signs in, waits until every rig's card shows a pose, checks that the cards update without
-// a reload, takes a screenshot and prints what it saw as one JSON line.
-//   node drive_page.js URL USER PASSWORD RIGS(a,b) SCREENSHOT.png
+// a reload, takes a screenshot; then hands the page's own message handler the messages of a
+// drowsy rig (driver states, closure, fatigue onsets, escalation and events) and reads that
+// card back after each step (with a second screenshot, FATIGUE.png); prints what it saw as
+// one JSON line.
+//   node drive_page.js URL USER PASSWORD RIGS(a,b) SCREENSHOT.png [FATIGUE.png]
 "use strict";
 const puppeteer = require("puppeteer-core");
 
@@ -15,6 +18,12 @@ function installCardReader() {
     frame: Number(c.querySelector(".frame").textContent),
     state: c.querySelector(".state").textContent,
     fps: c.querySelector(".fps").textContent,
+    driver: c.querySelector(".driver-state").textContent,
+    driver_class: c.querySelector(".driver").className,
+    card_class: c.className,
+    closure: c.querySelector(".closure-value").textContent,
+    closure_width: c.querySelector(".closure-fill").style.width,
+    events: Array.from(c.querySelectorAll(".events li")).map(li => ({ text: li.textContent, class: li.className })),
   });
 }
 
@@ -22,8 +31,44 @@ async function cards(page) {
   return page.$$eval("#rigs .rig", els => Object.fromEntries(els.map(c => [c.dataset.rig, window.readCard(c)])));
 }
 
+// A rig "zz" that no broker feeds: its messages go straight to the page's onMessage, as the
+// broker's would, and after each step the card is read once the page has drawn it.
+async function drowsyRig(page) {
+  const steps = [];
+  const pose = (frame, closure, state) => ({ rig: "zz", frame, time_s: frame / 30, success: 1,
+    yaw_deg: 1.5, pitch_deg: 20, roll_deg: 0, zone: "road_center", closure, state });
+  const event = (kind, start_frame, end_frame, value) => ({ rig: "zz", kind, zone: "", value,
+    start_frame, start_s: start_frame / 30, end_frame, end_s: end_frame === null ? null : (end_frame + 1) / 30 });
+  const send = async (label, messages) => {
+    await page.evaluate(ms => {
+      for (const [kind, m] of ms) window.onMessage("gazeflow/zz/" + kind, JSON.stringify(m), "gazeflow");
+    }, messages);
+    await page.waitForFunction(f => {
+      const c = document.querySelector('#rigs .rig[data-rig="zz"]');
+      return c && Number(c.querySelector(".frame").textContent) === f;
+    }, { timeout: 5000 }, messages.filter(([k]) => k === "pose").pop()[1].frame);
+    steps.push({ label, card: await page.$eval('#rigs .rig[data-rig="zz"]', c => window.readCard(c)) });
+  };
+  await send("alert", [["pose", pose(10, 0.05, "alert")]]);
+  // A microsleep, completed, then six blinks: the microsleep stays in the history.
+  const blinks = [1, 2, 3, 4, 5, 6].map(i => ["event", event("blink", 100 + 10 * i, 102 + 10 * i, 0.1)]);
+  await send("asleep", [["event", event("microsleep", 40, 74, 1.166667)], ...blinks,
+                        ["pose", pose(200, 0.92, "asleep")]]);
+  // Unresponsive: the onset, its escalation (same start, value so far), one entry.
+  await send("unresponsive onset", [["event", event("unresponsive", 300, null, 3)],
+                                    ["event", event("unresponsive", 300, null, 6)],
+                                    ["pose", pose(480, null, "unresponsive")]]);
+  await send("unresponsive completed", [["event", event("unresponsive", 300, 599, 10)],
+                                        ["event", event("nod", 280, 330, 32.7)],
+                                        ["pose", pose(600, 0.3, "drowsy")]]);
+  await send("distracted", [["pose", pose(610, 0.1, "distracted")]]);
+  await send("no state", [["pose", pose(620, 0.1, null)]]);
+  await send("unknown", [["pose", pose(630, null, "unknown")]]);
+  return steps;
+}
+
 async function main() {
-  const [url, user, password, rigList, screenshot] = process.argv.slice(2);
+  const [url, user, password, rigList, screenshot, fatigueShot] = process.argv.slice(2);
   const rigs = rigList.split(",");
   const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
@@ -76,6 +121,8 @@ async function main() {
     out.yaw_seen = Object.fromEntries(rigs.map(n => [n, [...seen[n]]]));
     out.connection = await page.$eval("#connection", e => e.textContent);
     await page.screenshot({ path: screenshot });
+    out.fatigue = await drowsyRig(page);
+    if (fatigueShot) await page.screenshot({ path: fatigueShot });
   } catch (e) {
     out.error = String(e);
   } finally {
