@@ -17,8 +17,10 @@ namespace {
 // early, e.g. one indented, then a line starting with '-'): its stream loop skips three
 // characters, expecting "---", and then neither parses nor skips what it finds. So the text
 // must be: directives and at most one bare "---" line, then lines where the first content
-// line and every line at column 0 is a key (not '-', '[', '{' or indented), and nothing after
-// a "..." end marker, on its line or later. Blank and comment lines are free.
+// line and every line at column 0 is a key (not '-', '[', '{', '!' or indented), and nothing
+// after a "..." end marker, on its line or later. Blank and comment lines are free. A root key
+// that starts with a tag ("!!opencv-matrix" at column 0) followed by any other root line also
+// loops forever.
 bool single_map_document(const std::string& text) {
   bool content = false, ended = false, marker = false;
   for (size_t from = 0; from < text.size();) {
@@ -46,7 +48,8 @@ bool single_map_document(const std::string& text) {
       if (first != 0) return false;  // an indented root
       content = true;
     }
-    if (first == 0 && (line[0] == '-' || line[0] == '[' || line[0] == '{')) return false;
+    if (first == 0 && (line[0] == '-' || line[0] == '[' || line[0] == '{' || line[0] == '!'))
+      return false;
   }
   return true;
 }
